@@ -1,0 +1,72 @@
+package org.phaseframe.app;
+
+import java.io.PrintStream;
+import java.util.Arrays;
+import java.util.List;
+import org.phaseframe.io.BadInputException;
+
+/**
+ * Entry point of the {@code phaseframe} command.
+ *
+ * <p>Exit codes: 0 success; 2 bad input or arguments (one line per problem on stderr, nothing
+ * written); 1 internal error (one line on stderr; the stack trace only with
+ * {@code PHASEFRAME_DEBUG=1}).
+ */
+public final class Main {
+
+    /** A subcommand: runs with the words after its name, prints results on {@code out}. */
+    interface Command {
+        int run(List<String> args, PrintStream out, PrintStream err) throws BadInputException, Exception;
+    }
+
+    private Main() {}
+
+    public static void main(String[] args) {
+        System.exit(run(args, System.out, System.err));
+    }
+
+    /** Runs one command line and returns its exit code; never throws. */
+    public static int run(String[] argv, PrintStream out, PrintStream err) {
+        if (argv.length == 0 || argv[0].equals("help") || argv[0].equals("--help") || argv[0].equals("-h")) {
+            out.print(usage());
+            return 0;
+        }
+        List<String> rest = Arrays.asList(argv).subList(1, argv.length);
+        Command command = switch (argv[0]) {
+            default -> null;
+        };
+        if (command == null) {
+            err.println("phaseframe: unknown command '" + argv[0] + "' (run 'phaseframe help' for the list)");
+            return 2;
+        }
+        try {
+            return command.run(rest, out, err);
+        } catch (BadInputException e) {
+            for (String p : e.problems()) err.println("phaseframe " + argv[0] + ": " + p);
+            return 2;
+        } catch (OutOfMemoryError e) {
+            err.println("phaseframe " + argv[0] + ": out of memory (raise -Xmx via PHASEFRAME_JAVA_OPTS)");
+            return 1;
+        } catch (Exception e) {
+            err.println("phaseframe " + argv[0] + ": internal error: " + e);
+            if ("1".equals(System.getenv("PHASEFRAME_DEBUG"))) e.printStackTrace(err);
+            return 1;
+        }
+    }
+
+    static String usage() {
+        return """
+                Phaseframe: fill a closed, irregular volume with a tetrahedral space frame.
+
+                Commands:
+                  phaseframe fill VOLUME.obj --particles N --out DIR [--seed S] [--gas-steps G]
+                                 [--temperature T] [--emitter x,y,z,size] [--repair]
+                      Emit N particles, run G Brownian gas steps inside the volume, write
+                      DIR/report.json and DIR/particles.csv.
+                  phaseframe help
+                      This list.
+
+                Exit codes: 0 success, 2 bad input (one line per problem), 1 internal error.
+                """;
+    }
+}

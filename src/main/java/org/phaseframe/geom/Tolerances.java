@@ -1,0 +1,39 @@
+package org.phaseframe.geom;
+
+/**
+ * The single tolerance policy of Phaseframe: every length tolerance derives from the scene scale.
+ *
+ * <p>Build one with {@link #forScale(double)} from the bounding-box diagonal of the volume (in
+ * the volume's units, metres by convention) and pass it explicitly to whatever needs it. Epsilon
+ * literals appear nowhere else in the engine. Thread-safe (immutable).
+ *
+ * @param scale    the scene scale, the bounding-box diagonal (m); positive and finite
+ * @param weld     distance under which two mesh vertices are the same vertex when welding (m)
+ * @param nudge    distance by which a point is moved off a face, edge or vertex so that a
+ *                 geometric recursion (the recursive bounce) always progresses (m)
+ * @param area     area under which a triangle counts as degenerate (m²)
+ * @param relative relative precision of a length or coordinate compared with {@code scale}
+ */
+public record Tolerances(double scale, double weld, double nudge, double area, double relative) {
+
+    /** Relative precision used for welding and nudging: far above double round-off (about 1e-16)
+     *  and far below any feature an architect models (a millimetre in a kilometre is 1e-6). */
+    public static final double RELATIVE = 1e-9;
+
+    public Tolerances {
+        if (!(scale > 0) || !Double.isFinite(scale)) {
+            throw new IllegalArgumentException("scene scale must be positive and finite, got " + scale);
+        }
+    }
+
+    /** The tolerances for a scene whose bounding-box diagonal is {@code diagonal} (m). */
+    public static Tolerances forScale(double diagonal) {
+        double weld = RELATIVE * diagonal;
+        return new Tolerances(diagonal, weld, weld, weld * weld, RELATIVE);
+    }
+
+    /** The tolerances for a box of points. */
+    public static Tolerances forBounds(Aabb box) {
+        return forScale(box.diagonal());
+    }
+}

@@ -1,0 +1,6 @@
+/**
+ * Geometry primitives shared by the whole engine: {@link org.phaseframe.geom.Vec3},
+ * {@link org.phaseframe.geom.Aabb}, robust {@link org.phaseframe.geom.Predicates} and the one
+ * {@link org.phaseframe.geom.Tolerances} policy. Uses the JDK only.
+ */
+package org.phaseframe.geom;
