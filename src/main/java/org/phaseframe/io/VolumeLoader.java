@@ -1,0 +1,52 @@
+package org.phaseframe.io;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.phaseframe.geom.Tolerances;
+import org.phaseframe.mesh.Mesh;
+import org.phaseframe.mesh.MeshBuilder;
+import org.phaseframe.mesh.MeshRepair;
+import org.phaseframe.mesh.MeshValidator;
+
+/**
+ * Loads a volume to fill: reads the OBJ, builds the half-edge mesh, runs the mesh doctor and, when
+ * asked, its repairs. A volume the doctor rejects is a {@link BadInputException} carrying the
+ * doctor's lines (one per problem) — particles are never released into a mesh that cannot hold them.
+ */
+public final class VolumeLoader {
+
+    private VolumeLoader() {}
+
+    /**
+     * A loaded volume.
+     *
+     * @param mesh    the mesh, repaired if repairs were asked for and needed
+     * @param report  the doctor's report on {@code mesh} (no problems)
+     * @param actions the repairs made, one line each
+     * @param stats   lossless clean-ups made while building (exact welds, unused vertices)
+     */
+    public record Loaded(Mesh mesh, MeshValidator.Report report, Tolerances tolerances, List<String> actions, MeshBuilder.Stats stats) {}
+
+    /** Loads {@code file}; with {@code repair}, applies the doctor's repairs before judging. */
+    public static Loaded load(Path file, boolean repair) throws BadInputException {
+        MeshBuilder.Built built = MeshBuilder.buildWithStats(ObjReader.read(file));
+        return judge(built.mesh(), built.stats(), repair);
+    }
+
+    /** Judges an already built mesh (generated volumes, the GUI's import). */
+    public static Loaded judge(Mesh mesh, MeshBuilder.Stats stats, boolean repair) throws BadInputException {
+        Tolerances tol = Tolerances.forBounds(mesh.bounds());
+        if (!(mesh.bounds().diagonal() > 0)) throw new BadInputException(mesh.source() + ": the mesh has no extent (all vertices coincide)");
+        List<String> actions = List.of();
+        if (repair) {
+            MeshRepair.Result r = MeshRepair.repair(mesh, tol);
+            mesh = r.mesh();
+            actions = r.actions();
+        }
+        MeshValidator.Report report = MeshValidator.check(mesh, tol);
+        if (!report.ok()) {
+            throw new BadInputException(report.lines());
+        }
+        return new Loaded(mesh, report, tol, actions, stats);
+    }
+}
