@@ -66,7 +66,7 @@ public final class Boundary {
     /** Below this depth the SAH chooses splits; deeper ranges are split at the median (bounds depth). */
     private static final int SAH_DEPTH_LIMIT = 48;
     /** SAH costs: traversal step relative to one triangle test. */
-    private static final double SAH_TRAVERSAL = 1.0;
+    private static final double SAH_TRAVERSAL = 4.0;
 
     private static final double U = 0x1p-53;
     /** Filter for a*b - c*d: the float result has the exact sign when |r| > ERR_DET2 (|ab|+|cd|). */
@@ -79,28 +79,38 @@ public final class Boundary {
         0.5773502691896258, 0.6123724356957945, 0.5400617248673217,
         -0.4472135954999579, 0.7071067811865476, -0.5477225575051661};
     private static final int AMBIGUOUS = Integer.MIN_VALUE;
+    /** Stride of {@link #td}; the vertices start at offset {@value #TV}. */
+    private static final int TS = 13, TV = 4;
+    /** Stride of {@link #bb}. */
+    private static final int NS = 16;
 
     private final Tolerances tol;
     private final int faceCount;
-    /** Triangle vertices in BVH order, 9 per slot. */
-    private final double[] tv;
-    /** Unit normals (zero for degenerate faces), 3 per slot. */
-    private final double[] nrm;
-    /** Plane offsets n . a, 1 per slot. */
-    private final double[] off;
+    /** Per slot (BVH leaf order), {@value #TS} doubles: unit normal (zero for a degenerate face),
+     *  plane offset n . a, then the vertices a, b, c. */
+    private final double[] td;
     /** Centroids, 3 per slot. */
     private final double[] cen;
     /** Slot -> original face index. */
     private final int[] faceOf;
-    /** Per node: box of child 0 (min xyz, max xyz) then box of child 1. */
-    private final double[] bb;
-    /** Per node: 2 links; >= 0 a node index, < 0 a leaf ~(start << 4 | count). */
-    private final int[] link;
+    /** Per node, {@value #NS} ints: box of child 0 (min xyz, max xyz) then box of child 1 as float
+     *  bits (rounded outward), then the two links; one node is one 64-byte block. */
+    private final int[] bb;
+    /** Link values: >= 0 a node index, < 0 a leaf ~(start << 4 | count). */
     private final int nodeCount;
     private final int depth;
     private final double rMinX, rMinY, rMinZ, rMaxX, rMaxY, rMaxZ;
     private final double volume;
+    /** Margin of the plane prefilter of the segment-triangle test: far above its round-off. */
+    private final double planeSlack;
     private final ThreadLocal<Scratch> scratch;
+    /** Occupancy grid in front of the BVH: cell size, origin, dimensions, words per x-row. */
+    private final double gh, gih, gx, gy, gz;
+    private final int gnx, gny, gnz, gwords;
+    /** Bit per cell: some face comes within {@link Tolerances#weld()} of the cell. */
+    private final long[] surf;
+    /** Bit per cell: the (face-free) cell lies inside the fillable region. */
+    private final long[] inside;
     private final AtomicLong bounceLimitHits = new AtomicLong();
     private final AtomicLong containsRecasts = new AtomicLong();
 
@@ -116,17 +126,26 @@ public final class Boundary {
         }
     }
 
-    private Boundary(Tolerances tol, int faceCount, double[] tv, double[] nrm, double[] off, double[] cen,
-                     int[] faceOf, double[] bb, int[] link, int nodeCount, int depth, double[] root, double volume) {
+    private Boundary(Tolerances tol, int faceCount, double[] td, double[] cen, int[] faceOf, int[] bb,
+                     int nodeCount, int depth, double[] root, double volume, double planeSlack, Grid g) {
+        this.gh = g.h;
+        this.gih = 1 / g.h;
+        this.gx = g.x;
+        this.gy = g.y;
+        this.gz = g.z;
+        this.gnx = g.nx;
+        this.gny = g.ny;
+        this.gnz = g.nz;
+        this.gwords = g.words;
+        this.surf = g.surf;
+        this.inside = new long[g.surf.length];
         this.tol = tol;
         this.faceCount = faceCount;
-        this.tv = tv;
-        this.nrm = nrm;
-        this.off = off;
+        this.td = td;
+        this.planeSlack = planeSlack;
         this.cen = cen;
         this.faceOf = faceOf;
         this.bb = bb;
-        this.link = link;
         this.nodeCount = nodeCount;
         this.depth = depth;
         this.rMinX = root[0];
@@ -138,6 +157,84 @@ public final class Boundary {
         this.volume = volume;
         final int stackSize = 2 * depth + 8;
         this.scratch = ThreadLocal.withInitial(() -> new Scratch(stackSize));
+        classifyClearCells();
+    }
+
+    /** Grid geometry handed from the builder. */
+    private record Grid(double h, double x, double y, double z, int nx, int ny, int nz, int words, long[] surf) {}
+
+    /** For sizing the grid only: an extent below this fraction of the largest counts as this fraction. */
+    private static final double GRID_FLAT_FLOOR = 1e-3;
+
+    /** Largest number of grid rows a segment's box may span for the grid filter to be tried. */
+    private static final int GRID_MAX_ROWS = 64;
+
+    private int cellBit(int i, int j, int k) { return ((k * gny + j) * gwords << 6) + i; }
+
+    private static boolean bit(long[] a, int b) { return (a[b >>> 6] & (1L << b)) != 0; }
+
+    private int cellIndex(double v, double origin, int n) {
+        double c = (v - origin) * gih;
+        return c <= 0 ? 0 : (c >= n - 1 ? n - 1 : (int) c);
+    }
+
+    /**
+     * Labels the face-free cells: every 6-connected component of them lies on one side of the
+     * surface (no face comes within weld of any of its cells), so one robust {@link #contains}
+     * ray cast from one cell centre per component classifies all of it. Build time only.
+     */
+    private void classifyClearCells() {
+        int cells = gnx * gny * gnz;
+        boolean[] seen = new boolean[cells];
+        int[] queue = new int[cells];
+        for (int c0 = 0; c0 < cells; c0++) {
+            int i0 = c0 % gnx, j0 = (c0 / gnx) % gny, k0 = c0 / (gnx * gny);
+            if (seen[c0] || bit(surf, cellBit(i0, j0, k0))) continue;
+            boolean in = containsByRay(gx + (i0 + 0.5) * gh, gy + (j0 + 0.5) * gh, gz + (k0 + 0.5) * gh);
+            int head = 0, tail = 0;
+            queue[tail++] = c0;
+            seen[c0] = true;
+            while (head < tail) {
+                int c = queue[head++];
+                int i = c % gnx, j = (c / gnx) % gny, k = c / (gnx * gny);
+                if (in) {
+                    int b = cellBit(i, j, k);
+                    inside[b >>> 6] |= 1L << b;
+                }
+                for (int d = 0; d < 6; d++) {
+                    int ii = i + (d == 0 ? 1 : d == 1 ? -1 : 0), jj = j + (d == 2 ? 1 : d == 3 ? -1 : 0);
+                    int kk = k + (d == 4 ? 1 : d == 5 ? -1 : 0);
+                    if (ii < 0 || jj < 0 || kk < 0 || ii >= gnx || jj >= gny || kk >= gnz) continue;
+                    int cc = (kk * gny + jj) * gnx + ii;
+                    if (seen[cc] || bit(surf, cellBit(ii, jj, kk))) continue;
+                    seen[cc] = true;
+                    queue[tail++] = cc;
+                }
+            }
+        }
+    }
+
+    /** True when no face comes near the box [lo, hi] (decided by the occupancy grid); false when unsure. */
+    private boolean gridClear(double lox, double loy, double loz, double hix, double hiy, double hiz) {
+        int i0 = cellIndex(lox, gx, gnx), i1 = cellIndex(hix, gx, gnx);
+        int j0 = cellIndex(loy, gy, gny), j1 = cellIndex(hiy, gy, gny);
+        int k0 = cellIndex(loz, gz, gnz), k1 = cellIndex(hiz, gz, gnz);
+        if ((j1 - j0 + 1) * (k1 - k0 + 1) > GRID_MAX_ROWS) return false;
+        int w0 = i0 >>> 6, w1 = i1 >>> 6;
+        long m0 = -1L << i0, m1 = -1L >>> (63 - (i1 & 63));
+        final long[] surf = this.surf;
+        for (int k = k0; k <= k1; k++) {
+            for (int j = j0; j <= j1; j++) {
+                int row = (k * gny + j) * gwords;
+                if (w0 == w1) {
+                    if ((surf[row + w0] & m0 & m1) != 0) return false;
+                } else {
+                    if ((surf[row + w0] & m0) != 0 || (surf[row + w1] & m1) != 0) return false;
+                    for (int w = w0 + 1; w < w1; w++) if (surf[row + w] != 0) return false;
+                }
+            }
+        }
+        return true;
     }
 
     /**
@@ -202,9 +299,9 @@ public final class Boundary {
         double[] out = new double[3 * faceCount];
         for (int s = 0; s < faceCount; s++) {
             int f = faceOf[s];
-            out[3 * f] = nrm[3 * s];
-            out[3 * f + 1] = nrm[3 * s + 1];
-            out[3 * f + 2] = nrm[3 * s + 2];
+            out[3 * f] = td[TS * s];
+            out[3 * f + 1] = td[TS * s + 1];
+            out[3 * f + 2] = td[TS * s + 2];
         }
         return out;
     }
@@ -260,107 +357,144 @@ public final class Boundary {
             if (dk >= 0) { x0 = 1; x1 = 0; x2 = -dx * sz; y0 = 0; y1 = 1; y2 = -dy * sz; }
             else { x0 = 0; x1 = 1; x2 = -dy * sz; y0 = 1; y1 = 0; y2 = -dx * sz; }
         }
-        double ix = 1.0 / dx, iy = 1.0 / dy, iz = 1.0 / dz;
+        // Slab inverses; a zero component gets a huge finite inverse so that no 0 * inf = NaN arises.
+        double ix = dx == 0 ? Double.MAX_VALUE : 1.0 / dx;
+        double iy = dy == 0 ? Double.MAX_VALUE : 1.0 / dy;
+        double iz = dz == 0 ? Double.MAX_VALUE : 1.0 / dz;
         int nx = ix >= 0 ? 0 : 3, ny = iy >= 0 ? 1 : 4, nz = iz >= 0 ? 2 : 5;
         int fx = 3 - nx, fy = 5 - ny, fz = 7 - nz;
+        // the same slabs, relative to the box corner order: pre-multiplied origin
+        double ox = px * ix, oy = py * iy, oz = pz * iz;
+        final double slack = planeSlack;
 
-        final double[] bb = this.bb, tv = this.tv;
-        final int[] link = this.link;
+        final int[] bb = this.bb;
+        final double[] td = this.td;
         int[] stack = s.stack;
         double[] tstack = s.tstack;
         int best = -1;
         double bestT = tmax;
+        // the segment's bounding box over [tmin, bestT], as floats rounded outward (for box overlap)
+        double sx0 = px + tmin * dx, sx1 = px + tmax * dx, sy0 = py + tmin * dy, sy1 = py + tmax * dy;
+        double sz0 = pz + tmin * dz, sz1 = pz + tmax * dz;
+        double lox = Math.min(sx0, sx1), hix = Math.max(sx0, sx1);
+        double loy = Math.min(sy0, sy1), hiy = Math.max(sy0, sy1);
+        double loz = Math.min(sz0, sz1), hiz = Math.max(sz0, sz1);
+        if (gridClear(lox, loy, loz, hix, hiy, hiz)) {
+            s.hit[0] = bestT;
+            return -1;
+        }
         int sp = 0;
-        stack[sp] = 0;
-        tstack[sp] = tmin;
-        sp++;
-        while (sp > 0) {
-            sp--;
-            if (tstack[sp] > bestT) continue;
-            int node = stack[sp];
-            int b = node * 12;
-            // child 0
-            double tn0 = tmin, tf0 = bestT, a;
-            a = (bb[b + nx] - px) * ix; if (a > tn0) tn0 = a;
-            a = (bb[b + fx] - px) * ix; if (a < tf0) tf0 = a;
-            a = (bb[b + ny] - py) * iy; if (a > tn0) tn0 = a;
-            a = (bb[b + fy] - py) * iy; if (a < tf0) tf0 = a;
-            a = (bb[b + nz] - pz) * iz; if (a > tn0) tn0 = a;
-            a = (bb[b + fz] - pz) * iz; if (a < tf0) tf0 = a;
-            b += 6;
-            double tn1 = tmin, tf1 = bestT;
-            a = (bb[b + nx] - px) * ix; if (a > tn1) tn1 = a;
-            a = (bb[b + fx] - px) * ix; if (a < tf1) tf1 = a;
-            a = (bb[b + ny] - py) * iy; if (a > tn1) tn1 = a;
-            a = (bb[b + fy] - py) * iy; if (a < tf1) tf1 = a;
-            a = (bb[b + nz] - pz) * iz; if (a > tn1) tn1 = a;
-            a = (bb[b + fz] - pz) * iz; if (a < tf1) tf1 = a;
-            boolean h0 = tn0 <= tf0, h1 = tn1 <= tf1;
-            int l0 = link[2 * node], l1 = link[2 * node + 1];
-            if (h0 && h1 && tn1 < tn0) { // visit child 1 first
-                int tl = l0; l0 = l1; l1 = tl;
-                double tt = tn0; tn0 = tn1; tn1 = tt;
-            } else if (!h0) {
-                if (!h1) continue;
-                l0 = l1; tn0 = tn1; h1 = false;
-            }
-            // now l0 (entry tn0) is hit and nearer; l1 (tn1) is hit iff h1
-            for (int c = 0; c < 2; c++) {
-                int l = c == 0 ? l0 : l1;
-                if (c == 1 && !h1) break;
-                if (l >= 0) continue; // internal nodes pushed below
-                int code = ~l;
-                int start = code >>> 4, end = start + (code & 15);
-                for (int slot = start; slot < end; slot++) {
-                    int o = 9 * slot;
-                    double ax = tv[o] - px, ay = tv[o + 1] - py, az = tv[o + 2] - pz;
-                    double bx = tv[o + 3] - px, by = tv[o + 4] - py, bz = tv[o + 5] - pz;
-                    double cx = tv[o + 6] - px, cy = tv[o + 7] - py, cz = tv[o + 8] - pz;
-                    double Ax = ax * x0 + ay * x1 + az * x2, Ay = ax * y0 + ay * y1 + az * y2;
-                    double Bx = bx * x0 + by * x1 + bz * x2, By = bx * y0 + by * y1 + bz * y2;
-                    double Cx = cx * x0 + cy * x1 + cz * x2, Cy = cx * y0 + cy * y1 + cz * y2;
-                    double p1 = Cx * By, p2 = Cy * Bx;
-                    double uu = p1 - p2;
-                    if (Math.abs(uu) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) uu = det2(Cx, By, Cy, Bx);
-                    if (uu > 0) continue;
-                    p1 = Ax * Cy; p2 = Ay * Cx;
-                    double vv = p1 - p2;
-                    if (Math.abs(vv) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) vv = det2(Ax, Cy, Ay, Cx);
-                    if (vv > 0) continue;
-                    p1 = Bx * Ay; p2 = By * Ax;
-                    double ww = p1 - p2;
-                    if (Math.abs(ww) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) ww = det2(Bx, Ay, By, Ax);
-                    if (ww > 0) continue;
-                    double det = uu + vv + ww;
-                    if (det == 0) continue; // segment in the face plane, or degenerate face
-                    double Az = ax * z0 + ay * z1 + az * z2;
-                    double Bz = bx * z0 + by * z1 + bz * z2;
-                    double Cz = cx * z0 + cy * z1 + cz * z2;
-                    double T = uu * Az + vv * Bz + ww * Cz;
-                    // det < 0: t = T / det in [tmin, bestT]
-                    if (T > tmin * det || T < bestT * det) continue;
-                    double t = T / det;
-                    if (t < bestT || best < 0) {
-                        bestT = t;
-                        best = slot;
+        int node = 0;
+        double nodeT = tmin;
+        while (true) {
+            if (nodeT <= bestT) {
+                int b = node * NS;
+                // Overlap of the segment's box with each child box: branch-free, rejects most
+                // children of short segments; the slab test runs only on overlapping children.
+                boolean h0 = fl(bb[b]) <= hix & fl(bb[b + 3]) >= lox & fl(bb[b + 1]) <= hiy & fl(bb[b + 4]) >= loy
+                        & fl(bb[b + 2]) <= hiz & fl(bb[b + 5]) >= loz;
+                boolean h1 = fl(bb[b + 6]) <= hix & fl(bb[b + 9]) >= lox & fl(bb[b + 7]) <= hiy & fl(bb[b + 10]) >= loy
+                        & fl(bb[b + 8]) <= hiz & fl(bb[b + 11]) >= loz;
+                double tn0 = 0, tn1 = 0;
+                if (h0) {
+                    tn0 = max(max(fl(bb[b + nx]) * ix - ox, fl(bb[b + ny]) * iy - oy), max(fl(bb[b + nz]) * iz - oz, tmin));
+                    double tf0 = min(min(fl(bb[b + fx]) * ix - ox, fl(bb[b + fy]) * iy - oy), min(fl(bb[b + fz]) * iz - oz, bestT));
+                    h0 = tn0 <= tf0;
+                }
+                if (h1) {
+                    b += 6;
+                    tn1 = max(max(fl(bb[b + nx]) * ix - ox, fl(bb[b + ny]) * iy - oy), max(fl(bb[b + nz]) * iz - oz, tmin));
+                    double tf1 = min(min(fl(bb[b + fx]) * ix - ox, fl(bb[b + fy]) * iy - oy), min(fl(bb[b + fz]) * iz - oz, bestT));
+                    h1 = tn1 <= tf1;
+                }
+                int l0 = bb[NS * node + 12], l1 = bb[NS * node + 13];
+                if (h0 && h1 && tn1 < tn0) { // child 1 first
+                    int tl = l0; l0 = l1; l1 = tl;
+                    double tt = tn0; tn0 = tn1; tn1 = tt;
+                } else if (!h0) {
+                    l0 = l1; tn0 = tn1; h0 = h1; h1 = false;
+                }
+                // leaves now, nearer first
+                for (int c = 0; c < 2; c++) {
+                    int l = c == 0 ? l0 : l1;
+                    if (!(c == 0 ? h0 : h1) || l >= 0) continue;
+                    int code = ~l;
+                    int start = code >>> 4, end = start + (code & 15);
+                    for (int slot = start; slot < end; slot++) {
+                        int o = TS * slot;
+                        // Plane prefilter (thesis test 1): the segment must go from behind the plane to in front.
+                        double qn = td[o] * px + td[o + 1] * py + td[o + 2] * pz - td[o + 3];
+                        double dn = td[o] * dx + td[o + 1] * dy + td[o + 2] * dz;
+                        if (qn + tmin * dn > slack || qn + bestT * dn < -slack) continue;
+                        o += TV;
+                        double ax = td[o] - px, ay = td[o + 1] - py, az = td[o + 2] - pz;
+                        double bx = td[o + 3] - px, by = td[o + 4] - py, bz = td[o + 5] - pz;
+                        double cx = td[o + 6] - px, cy = td[o + 7] - py, cz = td[o + 8] - pz;
+                        double Ax = ax * x0 + ay * x1 + az * x2, Ay = ax * y0 + ay * y1 + az * y2;
+                        double Bx = bx * x0 + by * x1 + bz * x2, By = bx * y0 + by * y1 + bz * y2;
+                        double Cx = cx * x0 + cy * x1 + cz * x2, Cy = cx * y0 + cy * y1 + cz * y2;
+                        double p1 = Cx * By, p2 = Cy * Bx;
+                        double uu = p1 - p2;
+                        if (Math.abs(uu) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) uu = det2(Cx, By, Cy, Bx);
+                        if (uu > 0) continue;
+                        p1 = Ax * Cy;
+                        p2 = Ay * Cx;
+                        double vv = p1 - p2;
+                        if (Math.abs(vv) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) vv = det2(Ax, Cy, Ay, Cx);
+                        if (vv > 0) continue;
+                        p1 = Bx * Ay;
+                        p2 = By * Ax;
+                        double ww = p1 - p2;
+                        if (Math.abs(ww) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) ww = det2(Bx, Ay, By, Ax);
+                        if (ww > 0) continue;
+                        double det = uu + vv + ww;
+                        if (det == 0) continue; // segment in the face plane, or degenerate face
+                        double Az = ax * z0 + ay * z1 + az * z2;
+                        double Bz = bx * z0 + by * z1 + bz * z2;
+                        double Cz = cx * z0 + cy * z1 + cz * z2;
+                        double T = uu * Az + vv * Bz + ww * Cz;
+                        // det < 0: t = T / det in [tmin, bestT]
+                        if (T > tmin * det || T < bestT * det) continue;
+                        double t = T / det;
+                        if (t < bestT || best < 0) {
+                            bestT = t;
+                            best = slot;
+                        }
                     }
                 }
+                // descend into the nearer internal child, push the farther one
+                boolean i0 = h0 && l0 >= 0, i1 = h1 && l1 >= 0;
+                if (i0 && i1) {
+                    stack[sp] = l1;
+                    tstack[sp] = tn1;
+                    sp++;
+                    node = l0;
+                    nodeT = tn0;
+                    continue;
+                } else if (i0) {
+                    node = l0;
+                    nodeT = tn0;
+                    continue;
+                } else if (i1) {
+                    node = l1;
+                    nodeT = tn1;
+                    continue;
+                }
             }
-            // push internal children, far first so the near one pops first
-            if (h1 && l1 >= 0 && tn1 <= bestT) {
-                stack[sp] = l1;
-                tstack[sp] = tn1;
-                sp++;
-            }
-            if (l0 >= 0 && tn0 <= bestT) {
-                stack[sp] = l0;
-                tstack[sp] = tn0;
-                sp++;
-            }
+            if (sp == 0) break;
+            sp--;
+            node = stack[sp];
+            nodeT = tstack[sp];
         }
         s.hit[0] = bestT;
         return best;
     }
+
+    private static float fl(int bits) { return Float.intBitsToFloat(bits); }
+
+    private static double max(double a, double b) { return a >= b ? a : b; }
+
+    private static double min(double a, double b) { return a <= b ? a : b; }
 
     /** a*b - c*d with an exactly correct sign (Kahan's algorithm; relative error <= 2u). */
     static double det2(double a, double b, double c, double d) {
@@ -409,7 +543,7 @@ public final class Boundary {
         double[] p = {px, py, pz};
         double[] X = new double[3], Y = new double[3], Z = new double[3];
         for (int v = 0; v < 3; v++) {
-            double[] r = {tv[9 * slot + 3 * v] - p[0], tv[9 * slot + 3 * v + 1] - p[1], tv[9 * slot + 3 * v + 2] - p[2]};
+            double[] r = {td[TS * slot + TV + 3 * v] - p[0], td[TS * slot + TV + 3 * v + 1] - p[1], td[TS * slot + TV + 3 * v + 2] - p[2]};
             X[v] = r[kx] - sx * r[kz];
             Y[v] = r[ky] - sy * r[kz];
             Z[v] = sz * r[kz];
@@ -437,6 +571,14 @@ public final class Boundary {
      * Points outside the padded bounding box are outside.
      */
     public boolean contains(double x, double y, double z) {
+        if (!(x >= rMinX && x <= rMaxX && y >= rMinY && y <= rMaxY && z >= rMinZ && z <= rMaxZ)) return false;
+        int b = cellBit(cellIndex(x, gx, gnx), cellIndex(y, gy, gny), cellIndex(z, gz, gnz));
+        if (!bit(surf, b)) return bit(inside, b);
+        return containsByRay(x, y, z);
+    }
+
+    /** {@link #contains} without the grid: the robust ray cast. */
+    boolean containsByRay(double x, double y, double z) {
         if (!(x >= rMinX && x <= rMaxX && y >= rMinY && y <= rMaxY && z >= rMinZ && z <= rMaxZ)) return false;
         Scratch s = scratch.get();
         // Ray length: from inside the box, this reaches past the box in any direction.
@@ -470,8 +612,8 @@ public final class Boundary {
             else { x0 = 0; x1 = 1; x2 = -dy * sz; y0 = 1; y1 = 0; y2 = -dx * sz; }
         }
         double ix = 1.0 / dx, iy = 1.0 / dy, iz = 1.0 / dz;
-        final double[] bb = this.bb, tv = this.tv;
-        final int[] link = this.link;
+        final int[] bb = this.bb;
+        final double[] td = this.td;
         int[] stack = s.stack;
         int count = 0;
         int sp = 0;
@@ -479,9 +621,9 @@ public final class Boundary {
         while (sp > 0) {
             int node = stack[--sp];
             for (int c = 0; c < 2; c++) {
-                int b = node * 12 + 6 * c;
+                int b = node * NS + 6 * c;
                 if (!segmentBox(bb, b, px, py, pz, ix, iy, iz, 0, 1)) continue;
-                int l = link[2 * node + c];
+                int l = bb[NS * node + 12 + c];
                 if (l >= 0) {
                     stack[sp++] = l;
                     continue;
@@ -489,10 +631,10 @@ public final class Boundary {
                 int code = ~l;
                 int start = code >>> 4, end = start + (code & 15);
                 for (int slot = start; slot < end; slot++) {
-                    int o = 9 * slot;
-                    double ax = tv[o] - px, ay = tv[o + 1] - py, az = tv[o + 2] - pz;
-                    double bx = tv[o + 3] - px, by = tv[o + 4] - py, bz = tv[o + 5] - pz;
-                    double cx = tv[o + 6] - px, cy = tv[o + 7] - py, cz = tv[o + 8] - pz;
+                    int o = TS * slot + TV;
+                    double ax = td[o] - px, ay = td[o + 1] - py, az = td[o + 2] - pz;
+                    double bx = td[o + 3] - px, by = td[o + 4] - py, bz = td[o + 5] - pz;
+                    double cx = td[o + 6] - px, cy = td[o + 7] - py, cz = td[o + 8] - pz;
                     double Ax = ax * x0 + ay * x1 + az * x2, Ay = ax * y0 + ay * y1 + az * y2;
                     double Bx = bx * x0 + by * x1 + bz * x2, By = bx * y0 + by * y1 + bz * y2;
                     double Cx = cx * x0 + cy * x1 + cz * x2, Cy = cx * y0 + cy * y1 + cz * y2;
@@ -504,7 +646,7 @@ public final class Boundary {
                     if (uu == 0 || vv == 0 || ww == 0) {
                         // The ray meets an edge or vertex (or the triangle is degenerate / edge-on).
                         // Degenerate faces never matter: skip them when their normal is zero.
-                        if (nrm[3 * slot] == 0 && nrm[3 * slot + 1] == 0 && nrm[3 * slot + 2] == 0) continue;
+                        if (td[TS * slot] == 0 && td[TS * slot + 1] == 0 && td[TS * slot + 2] == 0) continue;
                         return AMBIGUOUS;
                     }
                     double det = uu + vv + ww;
@@ -525,18 +667,18 @@ public final class Boundary {
     }
 
     /** Conservative segment-box overlap for o + t d, t in [t0, t1]; a 0/0 slab counts as overlapping. */
-    private static boolean segmentBox(double[] bb, int b, double px, double py, double pz,
+    private static boolean segmentBox(int[] bb, int b, double px, double py, double pz,
                                       double ix, double iy, double iz, double t0, double t1) {
         double tn = t0, tf = t1, a, c;
-        a = (bb[b] - px) * ix; c = (bb[b + 3] - px) * ix;
+        a = (fl(bb[b]) - px) * ix; c = (fl(bb[b + 3]) - px) * ix;
         if (ix < 0) { double t = a; a = c; c = t; }
         if (a > tn) tn = a;
         if (c < tf) tf = c;
-        a = (bb[b + 1] - py) * iy; c = (bb[b + 4] - py) * iy;
+        a = (fl(bb[b + 1]) - py) * iy; c = (fl(bb[b + 4]) - py) * iy;
         if (iy < 0) { double t = a; a = c; c = t; }
         if (a > tn) tn = a;
         if (c < tf) tf = c;
-        a = (bb[b + 2] - pz) * iz; c = (bb[b + 5] - pz) * iz;
+        a = (fl(bb[b + 2]) - pz) * iz; c = (fl(bb[b + 5]) - pz) * iz;
         if (iz < 0) { double t = a; a = c; c = t; }
         if (a > tn) tn = a;
         if (c < tf) tf = c;
@@ -552,10 +694,10 @@ public final class Boundary {
     public double windingNumber(double x, double y, double z) {
         double sum = 0;
         for (int slot = 0; slot < faceCount; slot++) {
-            int o = 9 * slot;
-            double ax = tv[o] - x, ay = tv[o + 1] - y, az = tv[o + 2] - z;
-            double bx = tv[o + 3] - x, by = tv[o + 4] - y, bz = tv[o + 5] - z;
-            double cx = tv[o + 6] - x, cy = tv[o + 7] - y, cz = tv[o + 8] - z;
+            int o = TS * slot + TV;
+            double ax = td[o] - x, ay = td[o + 1] - y, az = td[o + 2] - z;
+            double bx = td[o + 3] - x, by = td[o + 4] - y, bz = td[o + 5] - z;
+            double cx = td[o + 6] - x, cy = td[o + 7] - y, cz = td[o + 8] - z;
             double la = Math.sqrt(ax * ax + ay * ay + az * az);
             double lb = Math.sqrt(bx * bx + by * by + bz * bz);
             double lc = Math.sqrt(cx * cx + cy * cy + cz * cz);
@@ -580,8 +722,7 @@ public final class Boundary {
         Scratch s = scratch.get();
         int[] stack = s.stack;
         double[] tstack = s.tstack;
-        final double[] bb = this.bb;
-        final int[] link = this.link;
+        final int[] bb = this.bb;
         double bestD2 = Double.POSITIVE_INFINITY;
         int best = -1;
         double bx = 0, by = 0, bz = 0;
@@ -594,8 +735,8 @@ public final class Boundary {
             sp--;
             if (tstack[sp] > bestD2) continue;
             int node = stack[sp];
-            double d0 = boxDist2(bb, node * 12, x, y, z), d1 = boxDist2(bb, node * 12 + 6, x, y, z);
-            int l0 = link[2 * node], l1 = link[2 * node + 1];
+            double d0 = boxDist2(bb, node * NS, x, y, z), d1 = boxDist2(bb, node * NS + 6, x, y, z);
+            int l0 = bb[NS * node + 12], l1 = bb[NS * node + 13];
             if (d1 < d0) {
                 int tl = l0; l0 = l1; l1 = tl;
                 double td = d0; d0 = d1; d1 = td;
@@ -637,34 +778,34 @@ public final class Boundary {
         return faceOf[best];
     }
 
-    private static double boxDist2(double[] bb, int b, double x, double y, double z) {
-        double dx = Math.max(Math.max(bb[b] - x, x - bb[b + 3]), 0);
-        double dy = Math.max(Math.max(bb[b + 1] - y, y - bb[b + 4]), 0);
-        double dz = Math.max(Math.max(bb[b + 2] - z, z - bb[b + 5]), 0);
+    private static double boxDist2(int[] bb, int b, double x, double y, double z) {
+        double dx = Math.max(Math.max(fl(bb[b]) - x, x - fl(bb[b + 3])), 0);
+        double dy = Math.max(Math.max(fl(bb[b + 1]) - y, y - fl(bb[b + 4])), 0);
+        double dz = Math.max(Math.max(fl(bb[b + 2]) - z, z - fl(bb[b + 5])), 0);
         return dx * dx + dy * dy + dz * dz; // an empty box gives +inf
     }
 
     /** Closest point of slot's triangle to p (Ericson, Real-Time Collision Detection, 5.1.5). */
     private void closestOnTriangle(int slot, double px, double py, double pz, double[] out) {
-        int o = 9 * slot;
-        double ax = tv[o], ay = tv[o + 1], az = tv[o + 2];
-        double abx = tv[o + 3] - ax, aby = tv[o + 4] - ay, abz = tv[o + 5] - az;
-        double acx = tv[o + 6] - ax, acy = tv[o + 7] - ay, acz = tv[o + 8] - az;
+        int o = TS * slot + TV;
+        double ax = td[o], ay = td[o + 1], az = td[o + 2];
+        double abx = td[o + 3] - ax, aby = td[o + 4] - ay, abz = td[o + 5] - az;
+        double acx = td[o + 6] - ax, acy = td[o + 7] - ay, acz = td[o + 8] - az;
         double apx = px - ax, apy = py - ay, apz = pz - az;
         double d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
         if (d1 <= 0 && d2 <= 0) { set(out, ax, ay, az); return; }
-        double bpx = px - tv[o + 3], bpy = py - tv[o + 4], bpz = pz - tv[o + 5];
+        double bpx = px - td[o + 3], bpy = py - td[o + 4], bpz = pz - td[o + 5];
         double d3 = abx * bpx + aby * bpy + abz * bpz, d4 = acx * bpx + acy * bpy + acz * bpz;
-        if (d3 >= 0 && d4 <= d3) { set(out, tv[o + 3], tv[o + 4], tv[o + 5]); return; }
+        if (d3 >= 0 && d4 <= d3) { set(out, td[o + 3], td[o + 4], td[o + 5]); return; }
         double vc = d1 * d4 - d3 * d2;
         if (vc <= 0 && d1 >= 0 && d3 <= 0) {
             double v = d1 / (d1 - d3);
             set(out, ax + v * abx, ay + v * aby, az + v * abz);
             return;
         }
-        double cpx = px - tv[o + 6], cpy = py - tv[o + 7], cpz = pz - tv[o + 8];
+        double cpx = px - td[o + 6], cpy = py - td[o + 7], cpz = pz - td[o + 8];
         double d5 = abx * cpx + aby * cpy + abz * cpz, d6 = acx * cpx + acy * cpy + acz * cpz;
-        if (d6 >= 0 && d5 <= d6) { set(out, tv[o + 6], tv[o + 7], tv[o + 8]); return; }
+        if (d6 >= 0 && d5 <= d6) { set(out, td[o + 6], td[o + 7], td[o + 8]); return; }
         double vb = d5 * d2 - d1 * d6;
         if (vb <= 0 && d2 >= 0 && d6 <= 0) {
             double w = d2 / (d2 - d6);
@@ -674,8 +815,8 @@ public final class Boundary {
         double va = d3 * d6 - d5 * d4;
         if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
             double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-            double bx = tv[o + 3], by = tv[o + 4], bz = tv[o + 5];
-            set(out, bx + w * (tv[o + 6] - bx), by + w * (tv[o + 7] - by), bz + w * (tv[o + 8] - bz));
+            double bx = td[o + 3], by = td[o + 4], bz = td[o + 5];
+            set(out, bx + w * (td[o + 6] - bx), by + w * (td[o + 7] - by), bz + w * (td[o + 8] - bz));
             return;
         }
         double sum = va + vb + vc;
@@ -740,8 +881,8 @@ public final class Boundary {
             if (faceHit != null) faceHit[faceOf[slot]] = true;
             double t = clamp01(s.hit[0]);
             double hx = sx + t * dx, hy = sy + t * dy, hz = sz + t * dz;
-            double nx = nrm[3 * slot], ny = nrm[3 * slot + 1], nz = nrm[3 * slot + 2];
-            double d = off[slot];
+            double nx = td[TS * slot], ny = td[TS * slot + 1], nz = td[TS * slot + 2];
+            double d = td[TS * slot + 3];
             // reflect the end point in the face plane, then keep it at least nudge behind the face
             double dist = nx * ex + ny * ey + nz * ez - d;
             ex -= 2 * dist * nx;
@@ -846,15 +987,17 @@ public final class Boundary {
                 fill(root, 0, m, nf, 1);
             }
             // slot data in leaf order
-            double[] tv = new double[9 * nf], nrm = new double[3 * nf], off = new double[nf], cen = new double[3 * nf];
+            double[] td = new double[TS * nf], cen = new double[3 * nf];
+            double maxAbs = 0;
+            for (double c : xyz) maxAbs = Math.max(maxAbs, Math.abs(c));
             double vol = 0;
             for (int s = 0; s < nf; s++) {
                 int f = idx[s];
                 int a = 3 * tri[3 * f], b = 3 * tri[3 * f + 1], c = 3 * tri[3 * f + 2];
                 for (int k = 0; k < 3; k++) {
-                    tv[9 * s + k] = xyz[a + k];
-                    tv[9 * s + 3 + k] = xyz[b + k];
-                    tv[9 * s + 6 + k] = xyz[c + k];
+                    td[TS * s + TV + k] = xyz[a + k];
+                    td[TS * s + TV + 3 + k] = xyz[b + k];
+                    td[TS * s + TV + 6 + k] = xyz[c + k];
                     cen[3 * s + k] = pc[3 * f + k];
                 }
                 double ux = xyz[b] - xyz[a], uy = xyz[b + 1] - xyz[a + 1], uz = xyz[b + 2] - xyz[a + 2];
@@ -862,10 +1005,10 @@ public final class Boundary {
                 double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
                 double l = Math.sqrt(nx * nx + ny * ny + nz * nz);
                 if (0.5 * l > tol.area()) {
-                    nrm[3 * s] = nx / l;
-                    nrm[3 * s + 1] = ny / l;
-                    nrm[3 * s + 2] = nz / l;
-                    off[s] = (nx * xyz[a] + ny * xyz[a + 1] + nz * xyz[a + 2]) / l;
+                    td[TS * s] = nx / l;
+                    td[TS * s + 1] = ny / l;
+                    td[TS * s + 2] = nz / l;
+                    td[TS * s + 3] = (nx * xyz[a] + ny * xyz[a + 1] + nz * xyz[a + 2]) / l;
                 }
                 vol += (xyz[a] * (xyz[b + 1] * xyz[c + 2] - xyz[b + 2] * xyz[c + 1])
                         - xyz[a + 1] * (xyz[b] * xyz[c + 2] - xyz[b + 2] * xyz[c])
@@ -876,8 +1019,20 @@ public final class Boundary {
                 root6[a] = Math.min(bb[a], bb[6 + a]);
                 root6[3 + a] = Math.max(bb[3 + a], bb[9 + a]);
             }
-            return new Boundary(tol, nf, tv, nrm, off, cen, idx, Arrays.copyOf(bb, 12 * nodes),
-                    Arrays.copyOf(link, 2 * nodes), nodes, maxDepth, root6, vol);
+            int[] fb = new int[NS * nodes];
+            for (int n = 0; n < nodes; n++) {
+                for (int i = 0; i < 12; i++) {
+                    double v = bb[12 * n + i];
+                    fb[NS * n + i] = Float.floatToRawIntBits(i % 6 < 3 ? floorFloat(v) : ceilFloat(v));
+                }
+                fb[NS * n + 12] = link[2 * n];
+                fb[NS * n + 13] = link[2 * n + 1];
+            }
+            // The plane prefilter compares distances computed with round-off of a few ulps of the
+            // largest coordinate; the weld length (or 64 ulps of it, if larger) is far beyond that.
+            double slack = Math.max(tol.weld(), 64 * U * maxAbs);
+            Grid grid = grid(root6, td);
+            return new Boundary(tol, nf, td, cen, idx, fb, nodes, maxDepth, root6, vol, slack, grid);
         }
 
         int newNode() {
@@ -1016,6 +1171,72 @@ public final class Boundary {
             Arrays.sort(boxed, (p, q) -> Double.compare(pc[3 * p + ax], pc[3 * q + ax]));
             for (int k = 0; k < n; k++) idx[lo + k] = boxed[k];
             return lo + n / 2;
+        }
+
+        /**
+         * The occupancy grid over the root box: about 32 cells per face (between 2^12 and 2^21
+         * cells), cubic cells. A cell is marked when a face's box, padded by {@code pad}, overlaps it
+         * and the face's plane passes within pad of it (a conservative triangle-cell test).
+         */
+        Grid grid(double[] root, double[] td) {
+            double ex = root[3] - root[0], ey = root[4] - root[1], ez = root[5] - root[2];
+            double floor = GRID_FLAT_FLOOR * Math.max(ex, Math.max(ey, ez)); // sizing only: flat boxes still get cells
+            double vol = Math.max(ex, floor) * Math.max(ey, floor) * Math.max(ez, floor);
+            double target = Math.min(1 << 21, Math.max(1 << 12, 32.0 * nf));
+            double h = Math.cbrt(vol / target);
+            int nx = Math.max(1, (int) Math.ceil(ex / h)), ny = Math.max(1, (int) Math.ceil(ey / h));
+            int nz = Math.max(1, (int) Math.ceil(ez / h));
+            int words = (nx + 63) >>> 6;
+            long[] surf = new long[words * ny * nz];
+            double gx = root[0], gy = root[1], gz = root[2];
+            for (int s = 0; s < nf; s++) {
+                int o = TS * s + TV;
+                double mnx = Double.POSITIVE_INFINITY, mny = mnx, mnz = mnx, mxx = Double.NEGATIVE_INFINITY, mxy = mxx, mxz = mxx;
+                for (int v = 0; v < 3; v++) {
+                    mnx = Math.min(mnx, td[o + 3 * v]);
+                    mxx = Math.max(mxx, td[o + 3 * v]);
+                    mny = Math.min(mny, td[o + 3 * v + 1]);
+                    mxy = Math.max(mxy, td[o + 3 * v + 1]);
+                    mnz = Math.min(mnz, td[o + 3 * v + 2]);
+                    mxz = Math.max(mxz, td[o + 3 * v + 2]);
+                }
+                int i0 = clampCell((mnx - pad - gx) / h, nx), i1 = clampCell((mxx + pad - gx) / h, nx);
+                int j0 = clampCell((mny - pad - gy) / h, ny), j1 = clampCell((mxy + pad - gy) / h, ny);
+                int k0 = clampCell((mnz - pad - gz) / h, nz), k1 = clampCell((mxz + pad - gz) / h, nz);
+                double nnx = td[TS * s], nny = td[TS * s + 1], nnz = td[TS * s + 2], off = td[TS * s + 3];
+                double r = 0.5 * h * (Math.abs(nnx) + Math.abs(nny) + Math.abs(nnz)) + 2 * pad;
+                boolean degenerate = nnx == 0 && nny == 0 && nnz == 0;
+                for (int k = k0; k <= k1; k++) {
+                    for (int j = j0; j <= j1; j++) {
+                        for (int i = i0; i <= i1; i++) {
+                            if (!degenerate) {
+                                double cx = gx + (i + 0.5) * h, cy = gy + (j + 0.5) * h, cz = gz + (k + 0.5) * h;
+                                if (Math.abs(nnx * cx + nny * cy + nnz * cz - off) > r) continue;
+                            }
+                            int b = ((k * ny + j) * words << 6) + i;
+                            surf[b >>> 6] |= 1L << b;
+                        }
+                    }
+                }
+            }
+            return new Grid(h, gx, gy, gz, nx, ny, nz, words, surf);
+        }
+
+        /** Cell of a coordinate already divided by the cell size (round-off is covered by the pad). */
+        static int clampCell(double c, int n) {
+            return (int) Math.max(0, Math.min(n - 1, Math.floor(c)));
+        }
+
+        /** The largest float <= v (infinities kept). */
+        static float floorFloat(double v) {
+            float f = (float) v;
+            return f > v ? Math.nextDown(f) : f;
+        }
+
+        /** The smallest float >= v (infinities kept). */
+        static float ceilFloat(double v) {
+            float f = (float) v;
+            return f < v ? Math.nextUp(f) : f;
         }
 
         static int bin(double c, double mn, double scale) {

@@ -151,6 +151,20 @@ class BoundaryQueryTest {
     }
 
     @Test
+    void gridFastPathOfContainsAgreesWithTheRayCast() {
+        for (String name : new String[] {"hammer", "bunny", "cube_with_spherical_void"}) {
+            TestMeshes.Flat m = TestMeshes.obj(name);
+            Boundary b = m.boundary();
+            Aabb box = Aabb.of(m.xyz());
+            SplittableRandom rnd = new SplittableRandom(22L);
+            for (int i = 0; i < 20000; i++) {
+                double[] p = randomIn(box, 0.05, rnd);
+                assertEquals(b.containsByRay(p[0], p[1], p[2]), b.contains(p[0], p[1], p[2]), name + " point " + i);
+            }
+        }
+    }
+
+    @Test
     void containsNearVerticesAndEdgeMidpoints() {
         for (String name : new String[] {"bunny", "torus"}) {
             TestMeshes.Flat m = TestMeshes.obj(name);
