@@ -19,13 +19,20 @@ import org.phaseframe.geom.Tolerances;
  * {@link Tolerances#area()}) are kept for indexing, get a zero normal and are never hit.
  *
  * <h2>Data layout and speed</h2>
- * Triangles are copied into one {@code double[]} (9 per face) in BVH leaf order, with unit normals,
- * plane offsets and centroids alongside; the original face index is kept for every query result.
- * The BVH is built by binned SAH (16 bins, all three axes, median split as fallback). Each node
- * stores the boxes of both its children (12 doubles, padded outward by {@link Tolerances#weld()}
- * and one ulp, so they are conservative) and two links (child node or leaf range). Traversal is
- * iterative with a per-thread stack sized from the measured tree depth; no query allocates after
- * the first call on a thread.
+ * Triangles are copied into one {@code double[]} in BVH leaf order (13 per face: unit normal,
+ * plane offset, vertices a, b, c) with centroids alongside; the original face index is kept for
+ * every query result. The BVH is binary, built by binned SAH (16 bins, all three axes, leaves of at
+ * most 8 faces, median split as fallback and below depth 48). Each node is one 64-byte block of
+ * an {@code int[]}: the boxes of both children as float bits, padded outward by
+ * {@link Tolerances#weld()} and rounded outward to float, and two links (child node or leaf range).
+ * Traversal is iterative (near child first, the far one on a per-thread stack sized from the tree
+ * depth). In front of the BVH sits an occupancy grid (about 32 cells per face, at most 2^21 cells,
+ * one bit each): a cell is marked when a face comes within weld of it. A segment whose box
+ * covers only unmarked cells crosses no face (answered without the BVH), and {@link #contains} of
+ * a point in an unmarked cell is a table look-up (each face-free component of cells is classified
+ * once at build by a robust ray cast). Inside the leaves, a plane test (the thesis's test 1, with a
+ * margin of weld) rejects faces whose plane the segment does not cross before the exact test.
+ * No query allocates after the first call on a thread.
  *
  * <h2>Robustness</h2>
  * The segment-triangle test is the watertight test of Woop, Benthin and Wald (2013, JCGT 2(1)):
@@ -35,9 +42,12 @@ import org.phaseframe.geom.Tolerances;
  * through a floating-point filter and, when the filter cannot decide its sign, is recomputed with
  * Kahan's FMA 2x2 determinant, whose sign is exact. So a segment through a shared edge or vertex
  * hits at least one of the faces there: there are no cracks to leak through. Segment-box tests use
- * the padded boxes and NaN-ignoring comparisons (a 0/0 slab counts as a hit), so they are
- * conservative. {@link #contains} counts signed crossings along a fixed ray and re-casts along
- * another fixed direction whenever the ray meets an edge, vertex or face plane ambiguously; after
+ * the padded boxes, and a zero direction component gets a huge finite inverse (or, in the ray
+ * cast, NaN-ignoring comparisons), so they are conservative; the grid and the plane prefilter only
+ * ever reject faces that are farther than weld from the segment, so they never change an answer
+ * (the differential tests check the BVH path against an all-faces loop that uses neither).
+ * {@link #contains} counts signed crossings along a fixed ray and re-casts along another fixed
+ * direction whenever the ray meets an edge, vertex or face plane ambiguously; after
  * three ambiguous directions (the point is on the surface to within round-off) it falls back to
  * the winding number. {@link #bounce} tests segments extended by {@link Tolerances#nudge()} at both
  * ends, keeps every reflected end point at least {@code nudge} behind the face it hit, and moves
@@ -47,10 +57,12 @@ import org.phaseframe.geom.Tolerances;
  * <h2>Mutability and threads</h2>
  * Immutable after {@link #build}. All queries are safe to call concurrently from several threads
  * (each thread gets its own traversal scratch through a {@link ThreadLocal}, created on its first
- * query). The only shared mutable state is the {@link #bounceLimitHits()} statistics counter.
+ * query). The only shared mutable state is two statistics counters ({@link #bounceLimitHits()},
+ * {@link #containsRecasts()}), updated atomically and only on rare paths.
  *
  * <h2>Complexity</h2>
- * Build O(F log F). {@link #firstHit}, {@link #contains}, {@link #closestPoint} and
+ * Build O(F log F) plus O(grid cells). Memory about 110 bytes per face plus 64 bytes per node
+ * plus the grid (at most 512 KB). {@link #firstHit}, {@link #contains}, {@link #closestPoint} and
  * {@link #bounce} are O(log F) on typical meshes; {@link #windingNumber} and {@link #volume} are
  * O(F) by design (they are the independent reference).
  */
@@ -165,6 +177,9 @@ public final class Boundary {
 
     /** For sizing the grid only: an extent below this fraction of the largest counts as this fraction. */
     private static final double GRID_FLAT_FLOOR = 1e-3;
+
+    /** Segments whose box is longer than this many grid cells (summed over the axes) also get the slab test. */
+    private static final double SLAB_CELLS = 12;
 
     /** Largest number of grid rows a segment's box may span for the grid filter to be tried. */
     private static final int GRID_MAX_ROWS = 64;
@@ -383,6 +398,9 @@ public final class Boundary {
             s.hit[0] = bestT;
             return -1;
         }
+        // Short segments (box within a few grid cells, i.e. a few triangle sizes): the box overlap
+        // test alone is nearly as tight as the slab test and has no unpredictable branches.
+        boolean slab = hix - lox + (hiy - loy) + (hiz - loz) > SLAB_CELLS * gh;
         int sp = 0;
         int node = 0;
         double nodeT = tmin;
@@ -396,12 +414,12 @@ public final class Boundary {
                 boolean h1 = fl(bb[b + 6]) <= hix & fl(bb[b + 9]) >= lox & fl(bb[b + 7]) <= hiy & fl(bb[b + 10]) >= loy
                         & fl(bb[b + 8]) <= hiz & fl(bb[b + 11]) >= loz;
                 double tn0 = 0, tn1 = 0;
-                if (h0) {
+                if (h0 && slab) {
                     tn0 = max(max(fl(bb[b + nx]) * ix - ox, fl(bb[b + ny]) * iy - oy), max(fl(bb[b + nz]) * iz - oz, tmin));
                     double tf0 = min(min(fl(bb[b + fx]) * ix - ox, fl(bb[b + fy]) * iy - oy), min(fl(bb[b + fz]) * iz - oz, bestT));
                     h0 = tn0 <= tf0;
                 }
-                if (h1) {
+                if (h1 && slab) {
                     b += 6;
                     tn1 = max(max(fl(bb[b + nx]) * ix - ox, fl(bb[b + ny]) * iy - oy), max(fl(bb[b + nz]) * iz - oz, tmin));
                     double tf1 = min(min(fl(bb[b + fx]) * ix - ox, fl(bb[b + fy]) * iy - oy), min(fl(bb[b + fz]) * iz - oz, bestT));

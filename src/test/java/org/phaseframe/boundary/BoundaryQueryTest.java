@@ -294,6 +294,44 @@ class BoundaryQueryTest {
         return best;
     }
 
+    @Test
+    void concurrentQueriesGiveTheSingleThreadedAnswers() throws Exception {
+        TestMeshes.Flat m = TestMeshes.obj("torus");
+        Boundary b = m.boundary();
+        Aabb box = Aabb.of(m.xyz());
+        SplittableRandom rnd = new SplittableRandom(41L);
+        int n = 20000;
+        double[] seg = new double[6 * n];
+        for (int i = 0; i < n; i++) {
+            System.arraycopy(randomIn(box, 0.1, rnd), 0, seg, 6 * i, 3);
+            System.arraycopy(randomIn(box, 0.1, rnd), 0, seg, 6 * i + 3, 3);
+        }
+        int[] expect = new int[2 * n];
+        double[] out = new double[4];
+        for (int i = 0; i < n; i++) {
+            expect[2 * i] = b.firstHit(seg[6 * i], seg[6 * i + 1], seg[6 * i + 2], seg[6 * i + 3], seg[6 * i + 4], seg[6 * i + 5], out);
+            expect[2 * i + 1] = b.contains(seg[6 * i], seg[6 * i + 1], seg[6 * i + 2]) ? 1 : 0;
+        }
+        int[] errors = new int[4];
+        Thread[] threads = new Thread[4];
+        for (int t = 0; t < threads.length; t++) {
+            final int id = t;
+            threads[t] = new Thread(() -> {
+                double[] o = new double[4];
+                for (int rep = 0; rep < 5; rep++) {
+                    for (int i = 0; i < n; i++) {
+                        int f = b.firstHit(seg[6 * i], seg[6 * i + 1], seg[6 * i + 2], seg[6 * i + 3], seg[6 * i + 4], seg[6 * i + 5], o);
+                        int c = b.contains(seg[6 * i], seg[6 * i + 1], seg[6 * i + 2]) ? 1 : 0;
+                        if (f != expect[2 * i] || c != expect[2 * i + 1]) errors[id]++;
+                    }
+                }
+            });
+            threads[t].start();
+        }
+        for (Thread t : threads) t.join();
+        for (int e : errors) assertEquals(0, e);
+    }
+
     // ---------------------------------------------------------------------------------- validation
 
     @Test
