@@ -115,6 +115,10 @@ public final class Boundary {
     private final double volume;
     /** Margin of the plane prefilter of the segment-triangle test: far above its round-off. */
     private final double planeSlack;
+    /** Per slot, 4 floats: the face plane (unit normal, offset) rounded to float, for the prefilter. */
+    private final float[] pl;
+    /** Largest coordinate magnitude of the mesh (for the float prefilter's error bound). */
+    private final double maxAbs;
     private final ThreadLocal<Scratch> scratch;
     /** Occupancy grid in front of the BVH: cell size, origin, dimensions, words per x-row. */
     private final double gh, gih, gx, gy, gz;
@@ -155,6 +159,13 @@ public final class Boundary {
         this.faceCount = faceCount;
         this.td = td;
         this.planeSlack = planeSlack;
+        this.pl = new float[4 * faceCount];
+        double m = 0;
+        for (int i = 0; i < faceCount; i++) {
+            for (int k = 0; k < 4; k++) pl[4 * i + k] = (float) td[TS * i + k];
+            for (int k = 0; k < 9; k++) m = Math.max(m, Math.abs(td[TS * i + TV + k]));
+        }
+        this.maxAbs = m;
         this.cen = cen;
         this.faceOf = faceOf;
         this.bb = bb;
@@ -380,7 +391,11 @@ public final class Boundary {
         int fx = 3 - nx, fy = 5 - ny, fz = 7 - nz;
         // the same slabs, relative to the box corner order: pre-multiplied origin
         double ox = px * ix, oy = py * iy, oz = pz * iz;
-        final double slack = planeSlack;
+        // Prefilter margin: the weld margin plus the error of using float planes, at most 2^-24
+        // relative per component, times the magnitudes involved (point, offset, direction), doubled.
+        final double slack = planeSlack + 0x1p-22 * (Math.abs(px) + Math.abs(py) + Math.abs(pz) + maxAbs
+                + (Math.abs(tmin) + Math.abs(tmax)) * (Math.abs(dx) + Math.abs(dy) + Math.abs(dz)));
+        final float[] pl = this.pl;
 
         final int[] bb = this.bb;
         final double[] td = this.td;
@@ -439,12 +454,12 @@ public final class Boundary {
                     int code = ~l;
                     int start = code >>> 4, end = start + (code & 15);
                     for (int slot = start; slot < end; slot++) {
-                        int o = TS * slot;
                         // Plane prefilter (thesis test 1): the segment must go from behind the plane to in front.
-                        double qn = td[o] * px + td[o + 1] * py + td[o + 2] * pz - td[o + 3];
-                        double dn = td[o] * dx + td[o + 1] * dy + td[o + 2] * dz;
+                        int q = 4 * slot;
+                        double qn = pl[q] * px + pl[q + 1] * py + pl[q + 2] * pz - pl[q + 3];
+                        double dn = pl[q] * dx + pl[q + 1] * dy + pl[q + 2] * dz;
                         if (qn + tmin * dn > slack || qn + bestT * dn < -slack) continue;
-                        o += TV;
+                        int o = TS * slot + TV;
                         double ax = td[o] - px, ay = td[o + 1] - py, az = td[o + 2] - pz;
                         double bx = td[o + 3] - px, by = td[o + 4] - py, bz = td[o + 5] - pz;
                         double cx = td[o + 6] - px, cy = td[o + 7] - py, cz = td[o + 8] - pz;

@@ -28,6 +28,8 @@ import org.phaseframe.geom.Tolerances;
  * <ul>
  *   <li>{@code firstHitGasStep}: segments starting inside the volume, length 1 % of the bbox
  *       diagonal, random direction (a typical gas step).</li>
+ *   <li>{@code firstHitGasStepSorted}: the same segments in Morton order of their start points
+ *       (spatially coherent, as a sorted particle array would give).</li>
  *   <li>{@code firstHitLong}: segments between two uniform random points of the (10 % enlarged)
  *       bounding box.</li>
  *   <li>{@code bounceGasStep}: the recursive bounce on gas-step segments of 1 % and of 10 % of the
@@ -46,7 +48,7 @@ public class BoundaryBench {
     public String mesh;
 
     Boundary b;
-    double[] gas, gas10, lng, pts;
+    double[] gas, gasSorted, gas10, lng, pts;
     final double[] out = new double[4];
     final double[] p1 = new double[3], p2 = new double[3];
     boolean[] hit;
@@ -92,6 +94,30 @@ public class BoundaryBench {
             System.arraycopy(c, 0, lng, 6 * i + 3, 3);
             System.arraycopy(random(box, 0, rnd), 0, pts, 3 * i, 3);
         }
+        gasSorted = mortonSorted(gas, box);
+    }
+
+    /** The segments reordered by the Morton code of their start points (as a spatially sorted particle array would be). */
+    private static double[] mortonSorted(double[] seg, Aabb box) {
+        int n = seg.length / 6;
+        long[] key = new long[n];
+        double[] lo = {box.minX(), box.minY(), box.minZ()}, hi = {box.maxX(), box.maxY(), box.maxZ()};
+        for (int i = 0; i < n; i++) {
+            long code = 0;
+            int[] c = new int[3];
+            for (int k = 0; k < 3; k++) {
+                double u = (seg[6 * i + k] - lo[k]) / (hi[k] - lo[k]);
+                c[k] = (int) Math.max(0, Math.min(1023, u * 1024));
+            }
+            for (int bit = 9; bit >= 0; bit--) {
+                for (int k = 0; k < 3; k++) code = code << 1 | ((c[k] >> bit) & 1);
+            }
+            key[i] = code << 20 | i; // n < 2^20
+        }
+        java.util.Arrays.sort(key);
+        double[] out = new double[seg.length];
+        for (int i = 0; i < n; i++) System.arraycopy(seg, 6 * (int) (key[i] & 0xfffff), out, 6 * i, 6);
+        return out;
     }
 
     private double[] inside(Aabb box, SplittableRandom rnd) {
@@ -149,6 +175,10 @@ public class BoundaryBench {
     @Benchmark
     @OperationsPerInvocation(BATCH)
     public int firstHitGasStep() { return firstHits(gas); }
+
+    @Benchmark
+    @OperationsPerInvocation(BATCH)
+    public int firstHitGasStepSorted() { return firstHits(gasSorted); }
 
     @Benchmark
     @OperationsPerInvocation(BATCH)
