@@ -1,0 +1,742 @@
+package org.phaseframe.delaunay;
+
+import java.util.Arrays;
+import java.util.concurrent.CancellationException;
+import org.phaseframe.geom.Predicates;
+import org.phaseframe.geom.Tolerances;
+
+/**
+ * Incremental 3D Delaunay tetrahedralisation of a point set (thesis, "Delaunay" and
+ * "Connectivity between particles"), reusable across rebuilds of moving points.
+ *
+ * <p><b>Algorithm.</b> Bowyer–Watson cavity insertion with an infinite (ghost) vertex, so the
+ * convex hull is exact and no bounding tetrahedron is needed. Input is put in BRIO order (Amenta,
+ * Choi and Rote 2003: a seeded shuffle split into rounds of doubling size, each round sorted along
+ * a 3D Hilbert curve); each point is located by a remembering stochastic visibility walk
+ * (Devillers, Pion and Teillaud 2002) from the last tetrahedron created, bounded in steps with an
+ * exhaustive scan as fallback. Conflicts are decided by {@link Predicates#inspherePerturbed}
+ * (filtered, exact expansion fallback, symbolic perturbation by input index); a ghost tetrahedron
+ * is in conflict when the point is strictly beyond its hull face, or on that face's plane and in
+ * conflict with the finite tetrahedron behind it. Hence the result is the unique Delaunay
+ * tetrahedralisation of the perturbed points: for points in general position the Delaunay
+ * tetrahedralisation, for cospherical sets (grids, lattices) one of the Delaunay ones, always
+ * valid, never with a flat tetrahedron, and independent of insertion order.
+ *
+ * <p><b>Duplicates.</b> A point within the merge distance of an already inserted point (default:
+ * {@link Tolerances#weld()} of the input's bounding-box diagonal; exactly equal points always) is
+ * not inserted; {@link #mergedInto()} records which input index it was merged into. Which of two
+ * near points is kept depends on the insertion order (deterministic for a given input).
+ *
+ * <p><b>Result layout</b> (valid after {@link #build}, until the next build; arrays are live and
+ * reused — copy what you keep):
+ * <ul>
+ * <li>{@link #tetrahedra()}: 4 input point indices per tetrahedron, tetrahedron t at
+ * [4t, 4t+4), every one positively oriented ({@code Predicates.orient3d > 0}); only the first
+ * {@code 4·tetrahedronCount()} entries are meaningful.</li>
+ * <li>{@link #neighbours()}: per tetrahedron 4 entries, entry i the tetrahedron across the face
+ * opposite vertex i; a negative entry −1−h names hull face h instead.</li>
+ * <li>{@link #hullFaces()}: 3 point indices per hull face, counter-clockwise seen from outside
+ * (outward normal by the right-hand rule); {@link #hullFaceTetrahedra()} the tetrahedron behind
+ * each. Face i of a tetrahedron (v0,v1,v2,v3) is {@link #FACE}[i] in the same outward order.</li>
+ * </ul>
+ *
+ * <p><b>Cost.</b> Expected O(n log n) time (BRIO sort, O(1) expected cavity size, short walks);
+ * memory about 8 ints per tetrahedron slot (≈ 6.5·n tetrahedra for uniform points) plus 6 words
+ * per point. Rebuilding with the same or smaller n allocates nothing (apart from a very rare
+ * growth of internal buffers). Not thread-safe; one instance per thread.
+ *
+ * <p><b>Failures.</b> {@link DegeneratePointSetException} when fewer than four points remain or all
+ * are collinear/coplanar; {@link IllegalArgumentException} for non-finite coordinates (naming the
+ * index); {@link TriangulationException} if a point cannot be located (a bug);
+ * {@link CancellationException} when the progress callback asks to stop.
+ */
+public final class Delaunay {
+
+    /** The vertex index of the infinite vertex in the internal mesh. */
+    static final int INFINITE = -1;
+    private static final int DEAD = -2;
+
+    /** Outward vertex order of the face opposite vertex i of a positively oriented tetrahedron. */
+    public static final int[][] FACE = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+
+    /** Points inserted per progress callback. */
+    private static final int PROGRESS_EVERY = 1 << 16;
+    /** BRIO rounds smaller than this are not split further. */
+    private static final int BRIO_MIN_ROUND = 64;
+
+    /** Progress of a long build: return false to cancel. */
+    @FunctionalInterface
+    public interface Progress {
+        boolean report(int inserted, int total);
+    }
+
+    // input
+    private double[] input;
+    private int n;
+    private double mergeDistance2;
+
+    // points in insertion (rank) order
+    private double[] pts = new double[0];
+    private int[] orig = new int[0];
+    private int[] mergedInto = new int[0];
+    private int mergedCount;
+    private long[] keys = new long[0];
+    private int[] order = new int[0];
+
+    // mesh: slots of 4 vertices (ranks, or INFINITE) and 4 neighbours (slots)
+    private int[] tv = new int[0];
+    private int[] tn = new int[0];
+    private int[] mark = new int[0];
+    private int slots;
+    private int[] free = new int[0];
+    private int freeTop;
+    private int stamp;
+    private int last;
+    private long rng;
+
+    // cavity scratch
+    private int[] stack = new int[64];
+    private int[] cavity = new int[64];
+    private int cavityLen;
+    private int[] bTet = new int[64];
+    private int[] bFace = new int[64];
+    private int bLen;
+    private long[] hKey = emptyKeys(256);
+    private int[] hVal = new int[256];
+    private int[] hUsed = new int[256];
+    private int hUsedLen;
+
+    // compact result
+    private int tetCount;
+    private int[] hull = new int[0];
+    private int[] hullTet = new int[0];
+    private int hullCount;
+
+    // statistics of the last build
+    private long walkSteps, conflictTests, exactCalls, fallbackScans;
+    private double buildSeconds;
+
+    /** An empty tetrahedralisation; {@link #build} fills it. */
+    public Delaunay() {}
+
+    /**
+     * Tetrahedralises the first {@code n} points of {@code xyz} (point i at [3i, 3i+3)), merging
+     * points closer than the weld distance of the points' bounding-box diagonal.
+     */
+    public void build(double[] xyz, int n) {
+        build(xyz, n, -1, null);
+    }
+
+    /**
+     * Tetrahedralises the first {@code n} points of {@code xyz}.
+     *
+     * @param mergeDistance points closer than this (in the points' units) to an inserted point are
+     *                      merged into it; 0 merges only exact duplicates; negative means the
+     *                      default {@code Tolerances.forScale(diagonal).weld()}
+     * @param progress      called every 65,536 insertions, may be null
+     */
+    public void build(double[] xyz, int n, double mergeDistance, Progress progress) {
+        long t0 = System.nanoTime();
+        long exact0 = Predicates.exactCalls();
+        if (n < 0 || 3L * n > xyz.length) throw new IllegalArgumentException("n = " + n + " but xyz holds " + xyz.length / 3 + " points");
+        this.input = xyz;
+        this.n = n;
+        walkSteps = conflictTests = fallbackScans = 0;
+        tetCount = hullCount = mergedCount = 0;
+        if (n < 4) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.TOO_FEW_POINTS,
+                "a tetrahedralisation needs at least 4 points, got " + n);
+        double minX = Double.POSITIVE_INFINITY, minY = minX, minZ = minX;
+        double maxX = Double.NEGATIVE_INFINITY, maxY = maxX, maxZ = maxX;
+        for (int i = 0; i < n; i++) {
+            double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+            if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
+                throw new IllegalArgumentException("point " + i + " has a non-finite coordinate (" + x + ", " + y + ", " + z + ")");
+            }
+            minX = Math.min(minX, x); maxX = Math.max(maxX, x);
+            minY = Math.min(minY, y); maxY = Math.max(maxY, y);
+            minZ = Math.min(minZ, z); maxZ = Math.max(maxZ, z);
+        }
+        double dx = maxX - minX, dy = maxY - minY, dz = maxZ - minZ;
+        double diagonal = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        if (!(diagonal > 0)) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.ALL_COINCIDENT,
+                "all " + n + " points coincide");
+        double md = mergeDistance < 0 ? Tolerances.forScale(diagonal).weld() : mergeDistance;
+        mergeDistance2 = md * md;
+
+        ensurePointCapacity(n);
+        brioOrder(xyz, n, minX, minY, minZ, Math.max(dx, Math.max(dy, dz)));
+        Arrays.fill(mergedInto, 0, n, -1);
+        // default growth: about 6.7 tetrahedra per point for uniform sets, plus cavity slack
+        ensureSlotCapacity(7 * n + 64);
+        slots = 0;
+        freeTop = 0;
+        stamp = 0;
+        Arrays.fill(mark, 0);
+        rng = 0x9E3779B97F4A7C15L;
+
+        int start = initialSimplex();
+        for (int r = start; r < n; r++) {
+            insert(r);
+            if (progress != null && (r & (PROGRESS_EVERY - 1)) == 0 && !progress.report(r, n)) {
+                throw new CancellationException("tetrahedralisation cancelled after " + r + " of " + n + " points");
+            }
+        }
+        compact();
+        exactCalls = Predicates.exactCalls() - exact0;
+        buildSeconds = (System.nanoTime() - t0) * 1e-9;
+    }
+
+    // ------------------------------------------------------------------ results
+
+    /** Number of input points of the last build. */
+    public int pointCount() { return n; }
+
+    /** The coordinates passed to the last build (not copied; do not modify while using results). */
+    public double[] points() { return input; }
+
+    /** Number of (finite) tetrahedra. */
+    public int tetrahedronCount() { return tetCount; }
+
+    /** Vertex indices, 4 per tetrahedron (live array, see the class comment). */
+    public int[] tetrahedra() { return tv; }
+
+    /** Neighbours, 4 per tetrahedron; −1−h for hull face h (live array). */
+    public int[] neighbours() { return tn; }
+
+    /** Number of hull faces. */
+    public int hullFaceCount() { return hullCount; }
+
+    /** Hull faces, 3 point indices each, counter-clockwise seen from outside (live array). */
+    public int[] hullFaces() { return hull; }
+
+    /** The tetrahedron behind each hull face (live array). */
+    public int[] hullFaceTetrahedra() { return hullTet; }
+
+    /**
+     * Per input point, −1 when it is a vertex, else the input index of the vertex it was merged
+     * into (live array, the first {@link #pointCount()} entries).
+     */
+    public int[] mergedInto() { return mergedInto; }
+
+    /** How many input points were merged into others. */
+    public int mergedCount() { return mergedCount; }
+
+    /** Statistics of the last build. */
+    public Stats stats() {
+        return new Stats(n, n - mergedCount, tetCount, hullCount, mergedCount, walkSteps, conflictTests,
+                exactCalls, fallbackScans, buildSeconds);
+    }
+
+    /**
+     * Figures of one build.
+     *
+     * @param walkSteps     tetrahedra visited by point location
+     * @param conflictTests insphere (or ghost) conflict tests made
+     * @param exactCalls    exact predicate evaluations (filter failures) during the build,
+     *                      counted by {@link Predicates#exactCalls()} (all threads)
+     * @param fallbackScans point locations that exceeded the walk bound (expected 0)
+     */
+    public record Stats(int points, int vertices, int tetrahedra, int hullFaces, int merged, long walkSteps,
+                        long conflictTests, long exactCalls, long fallbackScans, double seconds) {}
+
+    // ------------------------------------------------------------------ ordering
+
+    private void ensurePointCapacity(int n) {
+        if (orig.length < n) {
+            pts = new double[3 * n];
+            orig = new int[n];
+            mergedInto = new int[n];
+            keys = new long[n];
+            order = new int[n];
+        }
+    }
+
+    /** Fills orig/pts with a BRIO order: seeded shuffle, rounds of doubling size, Hilbert-sorted. */
+    private void brioOrder(double[] xyz, int n, double minX, double minY, double minZ, double extent) {
+        int[] idx = order;
+        for (int i = 0; i < n; i++) idx[i] = i;
+        long s = 0x2545F4914F6CDD1DL ^ n;
+        for (int i = n - 1; i > 0; i--) {
+            s ^= s << 13; s ^= s >>> 7; s ^= s << 17;
+            int j = (int) ((s >>> 1) % (i + 1));
+            int t = idx[i]; idx[i] = idx[j]; idx[j] = t;
+        }
+        double inv = extent > 0 ? 1.0 / extent : 0;
+        int end = n;
+        while (end > 0) {
+            int begin = end > BRIO_MIN_ROUND ? end / 2 : 0;
+            hilbertSort(xyz, idx, begin, end, minX, minY, minZ, inv);
+            end = begin;
+        }
+        for (int r = 0; r < n; r++) {
+            int i = idx[r];
+            orig[r] = i;
+            pts[3 * r] = xyz[3 * i];
+            pts[3 * r + 1] = xyz[3 * i + 1];
+            pts[3 * r + 2] = xyz[3 * i + 2];
+        }
+    }
+
+    private void hilbertSort(double[] xyz, int[] idx, int begin, int end, double minX, double minY, double minZ, double inv) {
+        int len = end - begin;
+        if (len < 2) return;
+        int idxBits = 32 - Integer.numberOfLeadingZeros(len - 1);
+        int bits = Math.min(21, (63 - idxBits) / 3);
+        double cells = (1 << bits) - 1;
+        for (int k = 0; k < len; k++) {
+            int i = idx[begin + k];
+            long qx = (long) ((xyz[3 * i] - minX) * inv * cells);
+            long qy = (long) ((xyz[3 * i + 1] - minY) * inv * cells);
+            long qz = (long) ((xyz[3 * i + 2] - minZ) * inv * cells);
+            keys[k] = (hilbert3(qx, qy, qz, bits) << idxBits) | k;
+        }
+        Arrays.sort(keys, 0, len);
+        long mask = (1L << idxBits) - 1;
+        // stash the permutation in the upper part of keys' low bits: reuse mark-free temp via keys
+        for (int k = 0; k < len; k++) keys[k] = idx[begin + (int) (keys[k] & mask)];
+        for (int k = 0; k < len; k++) idx[begin + k] = (int) keys[k];
+    }
+
+    /** Hilbert index of a cell (Skilling, "Programming the Hilbert curve", 2004), 3·bits bits. */
+    static long hilbert3(long x, long y, long z, int bits) {
+        long m = 1L << (bits - 1);
+        // inverse undo
+        for (long q = m; q > 1; q >>= 1) {
+            long p = q - 1;
+            if ((x & q) != 0) x ^= p;                                  // i = 0
+            if ((y & q) != 0) x ^= p; else { long t = (x ^ y) & p; x ^= t; y ^= t; }
+            if ((z & q) != 0) x ^= p; else { long t = (x ^ z) & p; x ^= t; z ^= t; }
+        }
+        // Gray encode
+        y ^= x;
+        z ^= y;
+        long t = 0;
+        for (long q = m; q > 1; q >>= 1) if ((z & q) != 0) t ^= q - 1;
+        x ^= t; y ^= t; z ^= t;
+        long h = 0;
+        for (int b = bits - 1; b >= 0; b--) {
+            h = (h << 3) | (((x >>> b) & 1) << 2) | (((y >>> b) & 1) << 1) | ((z >>> b) & 1);
+        }
+        return h;
+    }
+
+    // ------------------------------------------------------------------ mesh slots
+
+    private void ensureSlotCapacity(int cap) {
+        if (mark.length < cap) {
+            tv = Arrays.copyOf(tv, 4 * cap);
+            tn = Arrays.copyOf(tn, 4 * cap);
+            mark = Arrays.copyOf(mark, cap);
+            free = Arrays.copyOf(free, cap);
+        }
+    }
+
+    private int newSlot() {
+        if (freeTop > 0) return free[--freeTop];
+        if (slots == mark.length) ensureSlotCapacity(slots + (slots >> 1) + 64);
+        return slots++;
+    }
+
+    private void setTet(int t, int a, int b, int c, int d) {
+        int o = 4 * t;
+        tv[o] = a; tv[o + 1] = b; tv[o + 2] = c; tv[o + 3] = d;
+    }
+
+    private boolean isGhost(int t) {
+        int o = 4 * t;
+        return tv[o] == INFINITE || tv[o + 1] == INFINITE || tv[o + 2] == INFINITE || tv[o + 3] == INFINITE;
+    }
+
+    private int infinitePosition(int t) {
+        int o = 4 * t;
+        if (tv[o] == INFINITE) return 0;
+        if (tv[o + 1] == INFINITE) return 1;
+        if (tv[o + 2] == INFINITE) return 2;
+        return tv[o + 3] == INFINITE ? 3 : -1;
+    }
+
+    // ------------------------------------------------------------------ initial simplex
+
+    private double dist2(int r, int s) {
+        double ddx = pts[3 * r] - pts[3 * s], ddy = pts[3 * r + 1] - pts[3 * s + 1], ddz = pts[3 * r + 2] - pts[3 * s + 2];
+        return ddx * ddx + ddy * ddy + ddz * ddz;
+    }
+
+    /**
+     * Finds four affinely independent points (none within the merge distance of another), moves
+     * them to ranks 0..3, builds the first tetrahedron and its four ghosts; returns the first rank
+     * still to insert (4).
+     */
+    private int initialSimplex() {
+        int r1 = -1, r2 = -1, r3 = -1;
+        for (int r = 1; r < n && r1 < 0; r++) if (dist2(0, r) > mergeDistance2) r1 = r;
+        if (r1 < 0) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.ALL_COINCIDENT,
+                "all " + n + " points coincide within the merge distance");
+        for (int r = 1; r < n && r2 < 0; r++) {
+            if (r == r1 || dist2(0, r) <= mergeDistance2 || dist2(r1, r) <= mergeDistance2) continue;
+            if (!Predicates.collinear(pts[0], pts[1], pts[2], pts[3 * r1], pts[3 * r1 + 1], pts[3 * r1 + 2],
+                    pts[3 * r], pts[3 * r + 1], pts[3 * r + 2])) r2 = r;
+        }
+        if (r2 < 0) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.ALL_COLLINEAR,
+                "all " + n + " points are collinear");
+        double o = 0;
+        for (int r = 1; r < n && r3 < 0; r++) {
+            if (r == r1 || r == r2) continue;
+            o = Predicates.orient(pts, 0, r1, r2, r);
+            if (o != 0 && dist2(0, r) > mergeDistance2 && dist2(r1, r) > mergeDistance2 && dist2(r2, r) > mergeDistance2) r3 = r;
+        }
+        if (r3 < 0) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.ALL_COPLANAR,
+                "all " + n + " points are coplanar");
+        // move r1, r2, r3 to ranks 1, 2, 3 (each swap keeps the others' ranks valid)
+        swapRanks(1, r1);
+        if (r2 == 1) r2 = r1;
+        if (r3 == 1) r3 = r1;
+        swapRanks(2, r2);
+        if (r3 == 2) r3 = r2;
+        swapRanks(3, r3);
+        int a = 0, b = 1, c = 2, d = 3;
+        if (o < 0) { b = 2; c = 1; }
+        // T0 and its ghosts: ghost i = T0 with vertex i replaced by INFINITE and two others swapped
+        int t0 = newSlot();
+        setTet(t0, a, b, c, d);
+        int[] v = {a, b, c, d};
+        int[] g = new int[4];
+        for (int i = 0; i < 4; i++) {
+            g[i] = newSlot();
+            int[] w = v.clone();
+            w[i] = INFINITE;
+            // swap the two vertices of positions (i+1)&3 and (i+2)&3 to reverse the orientation
+            int p = (i + 1) & 3, q = (i + 2) & 3;
+            int tmp = w[p]; w[p] = w[q]; w[q] = tmp;
+            setTet(g[i], w[0], w[1], w[2], w[3]);
+        }
+        // link by brute-force face matching among the five tetrahedra
+        int[] all = {t0, g[0], g[1], g[2], g[3]};
+        for (int x : all) for (int j = 0; j < 4; j++) tn[4 * x + j] = -1;
+        for (int x : all) for (int j = 0; j < 4; j++) {
+            if (tn[4 * x + j] >= 0) continue;
+            for (int y : all) {
+                if (y == x) continue;
+                int k = matchingFace(x, j, y);
+                if (k >= 0) { tn[4 * x + j] = y; tn[4 * y + k] = x; break; }
+            }
+        }
+        last = t0;
+        return 4;
+    }
+
+    /** The face of y with the same vertex set as face j of x, or −1. */
+    private int matchingFace(int x, int j, int y) {
+        for (int k = 0; k < 4; k++) {
+            int found = 0;
+            for (int a = 0; a < 4; a++) {
+                if (a == j) continue;
+                int va = tv[4 * x + a];
+                for (int b = 0; b < 4; b++) if (b != k && tv[4 * y + b] == va) { found++; break; }
+            }
+            if (found == 3) return k;
+        }
+        return -1;
+    }
+
+    private void swapRanks(int r, int s) {
+        if (r == s) return;
+        int t = orig[r]; orig[r] = orig[s]; orig[s] = t;
+        for (int k = 0; k < 3; k++) {
+            double c = pts[3 * r + k]; pts[3 * r + k] = pts[3 * s + k]; pts[3 * s + k] = c;
+        }
+    }
+
+    // ------------------------------------------------------------------ insertion
+
+    private void insert(int v) {
+        int t = locate(v);
+        int dup = nearVertex(t, v);
+        if (dup >= 0) { merge(v, dup); return; }
+        stamp += 2;
+        int in = stamp, out = stamp + 1;
+        if (!conflict(t, v)) {
+            throw new TriangulationException(orig[v], "the located tetrahedron is not in conflict");
+        }
+        cavityLen = 0;
+        bLen = 0;
+        int sp = 0;
+        mark[t] = in;
+        stack[sp++] = t;
+        pushCavity(t);
+        while (sp > 0) {
+            int c = stack[--sp];
+            for (int j = 0; j < 4; j++) {
+                int u = tn[4 * c + j];
+                int m = mark[u];
+                if (m == in) continue;
+                if (m != out) {
+                    if (conflict(u, v)) {
+                        mark[u] = in;
+                        if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
+                        stack[sp++] = u;
+                        pushCavity(u);
+                        continue;
+                    }
+                    mark[u] = out;
+                }
+                if (bLen == bTet.length) {
+                    bTet = Arrays.copyOf(bTet, 2 * bLen);
+                    bFace = Arrays.copyOf(bFace, 2 * bLen);
+                }
+                bTet[bLen] = c;
+                bFace[bLen++] = j;
+            }
+        }
+        // the nearest inserted point is a vertex of the cavity boundary: check for near-duplicates
+        double best = mergeDistance2;
+        dup = -1;
+        for (int k = 0; k < bLen; k++) {
+            int o = 4 * bTet[k];
+            for (int i = 0; i < 4; i++) {
+                int w = tv[o + i];
+                if (i == bFace[k] || w == INFINITE) continue;
+                double d2 = dist2(v, w);
+                if (d2 <= best) { best = d2; dup = w; }
+            }
+        }
+        if (dup >= 0) { merge(v, dup); return; }
+        // star the cavity boundary from v
+        ensureHash(3 * bLen);
+        int lastFinite = -1;
+        for (int k = 0; k < bLen; k++) {
+            int c = bTet[k], j = bFace[k];
+            int u = tn[4 * c + j];
+            int nt = newSlot(); // never a cavity slot: those are freed only after starring
+            int o = 4 * nt, oc = 4 * c;
+            tv[o] = tv[oc]; tv[o + 1] = tv[oc + 1]; tv[o + 2] = tv[oc + 2]; tv[o + 3] = tv[oc + 3];
+            tv[o + j] = v;
+            mark[nt] = 0;
+            tn[o + j] = u;
+            int ou = 4 * u;
+            if (tn[ou] == c) tn[ou] = nt;
+            else if (tn[ou + 1] == c) tn[ou + 1] = nt;
+            else if (tn[ou + 2] == c) tn[ou + 2] = nt;
+            else tn[ou + 3] = nt;
+            boolean ghost = false;
+            for (int i = 0; i < 4; i++) {
+                if (tv[o + i] == INFINITE) ghost = true;
+                if (i == j) continue;
+                // face opposite i contains v and the two vertices other than i and j
+                int a = -3, b = -3;
+                for (int m = 0; m < 4; m++) {
+                    if (m == i || m == j) continue;
+                    if (a == -3) a = tv[o + m]; else b = tv[o + m];
+                }
+                link(a, b, nt, i);
+            }
+            if (!ghost) lastFinite = nt;
+        }
+        clearHash();
+        for (int k = 0; k < cavityLen; k++) {
+            int c = cavity[k];
+            tv[4 * c] = DEAD;
+            mark[c] = 0;
+            free[freeTop++] = c;
+        }
+        if (lastFinite >= 0) last = lastFinite;
+    }
+
+    private void pushCavity(int t) {
+        if (cavityLen == cavity.length) cavity = Arrays.copyOf(cavity, 2 * cavityLen);
+        cavity[cavityLen++] = t;
+    }
+
+    private void merge(int v, int into) {
+        mergedInto[orig[v]] = orig[into];
+        mergedCount++;
+    }
+
+    /** A vertex of tetrahedron t within the merge distance of v (the nearest), or −1. */
+    private int nearVertex(int t, int v) {
+        double best = mergeDistance2;
+        int dup = -1;
+        for (int i = 0; i < 4; i++) {
+            int w = tv[4 * t + i];
+            if (w == INFINITE) continue;
+            double d2 = dist2(v, w);
+            if (d2 <= best) { best = d2; dup = w; }
+        }
+        return dup;
+    }
+
+    /** Whether v is in conflict with (inside the perturbed circumsphere of) tetrahedron t. */
+    private boolean conflict(int t, int v) {
+        conflictTests++;
+        int o = 4 * t;
+        int a = tv[o], b = tv[o + 1], c = tv[o + 2], d = tv[o + 3];
+        if (a != INFINITE && b != INFINITE && c != INFINITE && d != INFINITE) {
+            return Predicates.inspherePerturbed(pts, a, b, c, d, v, orig) > 0;
+        }
+        int i = a == INFINITE ? 0 : b == INFINITE ? 1 : c == INFINITE ? 2 : 3;
+        double s = switch (i) {
+            case 0 -> Predicates.orient(pts, v, b, c, d);
+            case 1 -> Predicates.orient(pts, a, v, c, d);
+            case 2 -> Predicates.orient(pts, a, b, v, d);
+            default -> Predicates.orient(pts, a, b, c, v);
+        };
+        if (s > 0) return true;
+        if (s < 0) return false;
+        int f = tn[o + i];
+        int of = 4 * f;
+        return Predicates.inspherePerturbed(pts, tv[of], tv[of + 1], tv[of + 2], tv[of + 3], v, orig) > 0;
+    }
+
+    /**
+     * A tetrahedron in conflict with v: the finite one containing it, or a ghost whose hull face v
+     * is strictly beyond. Remembering stochastic walk from the last created tetrahedron.
+     */
+    private int locate(int v) {
+        int t = last;
+        if (tv[4 * t] == DEAD) t = anyLive();
+        int ip = infinitePosition(t);
+        if (ip >= 0) t = tn[4 * t + ip];
+        double px = pts[3 * v], py = pts[3 * v + 1], pz = pts[3 * v + 2];
+        int prev = -1;
+        long bound = 64L + 4L * (slots - freeTop);
+        for (long step = 0; step < bound; step++) {
+            walkSteps++;
+            int o = 4 * t;
+            int a = 3 * tv[o], b = 3 * tv[o + 1], c = 3 * tv[o + 2], d = 3 * tv[o + 3];
+            double ax = pts[a], ay = pts[a + 1], az = pts[a + 2];
+            double bx = pts[b], by = pts[b + 1], bz = pts[b + 2];
+            double cx = pts[c], cy = pts[c + 1], cz = pts[c + 2];
+            double dx = pts[d], dy = pts[d + 1], dz = pts[d + 2];
+            rng ^= rng << 13; rng ^= rng >>> 7; rng ^= rng << 17;
+            int r = (int) (rng >>> 62);
+            int next = -1;
+            for (int k = 0; k < 4; k++) {
+                int j = (r + k) & 3;
+                int u = tn[o + j];
+                if (u == prev) continue;
+                double s = switch (j) {
+                    case 0 -> Predicates.orient3d(px, py, pz, bx, by, bz, cx, cy, cz, dx, dy, dz);
+                    case 1 -> Predicates.orient3d(ax, ay, az, px, py, pz, cx, cy, cz, dx, dy, dz);
+                    case 2 -> Predicates.orient3d(ax, ay, az, bx, by, bz, px, py, pz, dx, dy, dz);
+                    default -> Predicates.orient3d(ax, ay, az, bx, by, bz, cx, cy, cz, px, py, pz);
+                };
+                if (s < 0) { next = u; break; }
+            }
+            if (next < 0) return t;
+            if (isGhost(next)) return next;
+            prev = t;
+            t = next;
+        }
+        fallbackScans++;
+        return scanLocate(v);
+    }
+
+    private int anyLive() {
+        for (int t = 0; t < slots; t++) if (tv[4 * t] != DEAD && !isGhost(t)) return t;
+        throw new IllegalStateException("no live tetrahedron");
+    }
+
+    /** Exhaustive location: any tetrahedron in conflict with v. */
+    private int scanLocate(int v) {
+        for (int t = 0; t < slots; t++) {
+            if (tv[4 * t] == DEAD) continue;
+            if (conflict(t, v)) return t;
+        }
+        // a point equal to a vertex conflicts with nothing; find the vertex
+        for (int t = 0; t < slots; t++) {
+            if (tv[4 * t] == DEAD) continue;
+            if (nearVertex(t, v) >= 0) return t;
+        }
+        throw new TriangulationException(orig[v], "no tetrahedron is in conflict with the point");
+    }
+
+    // ------------------------------------------------------------------ face linking hash
+
+    /** Makes the (empty, all −1) hash table hold {@code entries} keys at load ≤ 1/4. */
+    private void ensureHash(int entries) {
+        int need = Integer.highestOneBit(Math.max(16, entries * 4) - 1) << 1;
+        if (hKey.length < need) {
+            hKey = emptyKeys(need);
+            hVal = new int[need];
+            hUsed = new int[need];
+        }
+    }
+
+    private static long[] emptyKeys(int size) {
+        long[] k = new long[size];
+        Arrays.fill(k, -1L);
+        return k;
+    }
+
+    /** Pairs the new tetrahedron faces sharing the edge (a, b) of the cavity boundary. */
+    private void link(int a, int b, int t, int face) {
+        if (a > b) { int x = a; a = b; b = x; }
+        long key = ((long) (a + 1) << 32) | (b + 1);
+        int mask = hKey.length - 1;
+        int h = (int) ((key * 0x9E3779B97F4A7C15L) >>> 40) & mask;
+        while (true) {
+            long k = hKey[h];
+            if (k == -1L) {
+                hKey[h] = key;
+                hVal[h] = 4 * t + face;
+                hUsed[hUsedLen++] = h;
+                return;
+            }
+            if (k == key) {
+                int other = hVal[h];
+                tn[4 * t + face] = other >> 2;
+                tn[other] = t;
+                hKey[h] = -2L; // tombstone: the edge is done (each boundary edge has two faces)
+                return;
+            }
+            h = (h + 1) & mask;
+        }
+    }
+
+    private void clearHash() {
+        for (int k = 0; k < hUsedLen; k++) hKey[hUsed[k]] = -1L;
+        hUsedLen = 0;
+    }
+
+    // ------------------------------------------------------------------ compaction
+
+    /**
+     * Numbers finite tetrahedra 0..T−1 and hull faces 0..H−1 in slot order, writes hull faces,
+     * then compacts tv/tn in place with input indices and remapped neighbours.
+     */
+    private void compact() {
+        int nt = 0, nh = 0;
+        for (int t = 0; t < slots; t++) {
+            if (tv[4 * t] == DEAD) { mark[t] = Integer.MIN_VALUE; continue; }
+            mark[t] = isGhost(t) ? -1 - nh++ : nt++;
+        }
+        tetCount = nt;
+        hullCount = nh;
+        if (hull.length < 3 * nh) {
+            hull = new int[3 * nh + 3 * (nh >> 2)];
+            hullTet = new int[nh + (nh >> 2)];
+        }
+        for (int g = 0; g < slots; g++) {
+            int h = mark[g];
+            if (h >= 0 || h == Integer.MIN_VALUE) continue;
+            h = -1 - h;
+            int f = tn[4 * g + infinitePosition(g)];
+            int of = 4 * f;
+            int j = tn[of] == g ? 0 : tn[of + 1] == g ? 1 : tn[of + 2] == g ? 2 : 3;
+            int[] fv = FACE[j];
+            hull[3 * h] = orig[tv[of + fv[0]]];
+            hull[3 * h + 1] = orig[tv[of + fv[1]]];
+            hull[3 * h + 2] = orig[tv[of + fv[2]]];
+            hullTet[h] = mark[f];
+        }
+        for (int t = 0; t < slots; t++) {
+            int k = mark[t];
+            if (k < 0) continue; // dead or ghost
+            int o = 4 * t, ok = 4 * k;
+            for (int i = 0; i < 4; i++) {
+                tv[ok + i] = orig[tv[o + i]];
+                tn[ok + i] = mark[tn[o + i]];
+            }
+        }
+    }
+}
