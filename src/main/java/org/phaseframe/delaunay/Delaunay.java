@@ -100,11 +100,8 @@ public final class Delaunay {
     private int cavityLen;
     private int[] bTet = new int[64];
     private int[] bFace = new int[64];
+    private int[] bNew = new int[64];
     private int bLen;
-    private long[] hKey = emptyKeys(256);
-    private int[] hVal = new int[256];
-    private int[] hUsed = new int[256];
-    private int hUsedLen;
 
     // compact result
     private int tetCount;
@@ -483,6 +480,7 @@ public final class Delaunay {
                 if (bLen == bTet.length) {
                     bTet = Arrays.copyOf(bTet, 2 * bLen);
                     bFace = Arrays.copyOf(bFace, 2 * bLen);
+                    bNew = Arrays.copyOf(bNew, 2 * bLen);
                 }
                 bTet[bLen] = c;
                 bFace[bLen++] = j;
@@ -501,8 +499,8 @@ public final class Delaunay {
             }
         }
         if (dup >= 0) { merge(v, dup); return; }
-        // star the cavity boundary from v
-        ensureHash(3 * bLen);
+        // star the cavity boundary from v: one new tetrahedron per boundary face, recorded in the
+        // boundary face's slot of the (doomed) cavity tetrahedron so that rotation can find it
         int lastFinite = -1;
         for (int k = 0; k < bLen; k++) {
             int c = bTet[k], j = bFace[k];
@@ -512,27 +510,47 @@ public final class Delaunay {
             tv[o] = tv[oc]; tv[o + 1] = tv[oc + 1]; tv[o + 2] = tv[oc + 2]; tv[o + 3] = tv[oc + 3];
             tv[o + j] = v;
             mark[nt] = 0;
+            tn[o] = tn[o + 1] = tn[o + 2] = tn[o + 3] = -1;
             tn[o + j] = u;
             int ou = 4 * u;
             if (tn[ou] == c) tn[ou] = nt;
             else if (tn[ou + 1] == c) tn[ou + 1] = nt;
             else if (tn[ou + 2] == c) tn[ou + 2] = nt;
             else tn[ou + 3] = nt;
-            boolean ghost = false;
-            for (int i = 0; i < 4; i++) {
-                if (tv[o + i] == INFINITE) ghost = true;
-                if (i == j) continue;
-                // face opposite i contains v and the two vertices other than i and j
-                int a = -3, b = -3;
-                for (int m = 0; m < 4; m++) {
-                    if (m == i || m == j) continue;
-                    if (a == -3) a = tv[o + m]; else b = tv[o + m];
-                }
-                link(a, b, nt, i);
-            }
-            if (!ghost) lastFinite = nt;
+            tn[oc + j] = nt;
+            bNew[k] = nt;
+            if (tv[oc] != INFINITE && tv[oc + 1] != INFINITE && tv[oc + 2] != INFINITE && tv[oc + 3] != INFINITE
+                    || tv[oc + j] == INFINITE) lastFinite = nt;
         }
-        clearHash();
+        // link the new tetrahedra to each other: the neighbour of new tetrahedron (c, j) across its
+        // face opposite k is found by rotating around the edge of c other than j, k inside the cavity
+        for (int b = 0; b < bLen; b++) {
+            int c = bTet[b], j = bFace[b], nt = bNew[b];
+            int o = 4 * nt;
+            for (int k = 0; k < 4; k++) {
+                if (k == j || tn[o + k] >= 0) continue;
+                int cur = c, z = tv[4 * c + k], other = tv[4 * c + j];
+                for (int guard = 0; ; guard++) {
+                    int oc = 4 * cur;
+                    int pz = tv[oc] == z ? 0 : tv[oc + 1] == z ? 1 : tv[oc + 2] == z ? 2 : 3;
+                    int nxt = tn[oc + pz];
+                    if (mark[nxt] != in) {
+                        // nxt is the new tetrahedron on boundary face (cur, pz); its face {v, edge} is opposite 'other'
+                        int on = 4 * nxt;
+                        int po = tv[on] == other ? 0 : tv[on + 1] == other ? 1 : tv[on + 2] == other ? 2 : 3;
+                        tn[o + k] = nxt;
+                        tn[on + po] = nt;
+                        break;
+                    }
+                    int on = 4 * nxt;
+                    int w = tn[on] == cur ? tv[on] : tn[on + 1] == cur ? tv[on + 1] : tn[on + 2] == cur ? tv[on + 2] : tv[on + 3];
+                    z = other;
+                    other = w;
+                    cur = nxt;
+                    if (guard > cavityLen) throw new TriangulationException(orig[v], "edge rotation did not leave the cavity");
+                }
+            }
+        }
         for (int k = 0; k < cavityLen; k++) {
             int c = cavity[k];
             tv[4 * c] = DEAD;
@@ -648,54 +666,6 @@ public final class Delaunay {
             if (nearVertex(t, v) >= 0) return t;
         }
         throw new TriangulationException(orig[v], "no tetrahedron is in conflict with the point");
-    }
-
-    // ------------------------------------------------------------------ face linking hash
-
-    /** Makes the (empty, all −1) hash table hold {@code entries} keys at load ≤ 1/4. */
-    private void ensureHash(int entries) {
-        int need = Integer.highestOneBit(Math.max(16, entries * 4) - 1) << 1;
-        if (hKey.length < need) {
-            hKey = emptyKeys(need);
-            hVal = new int[need];
-            hUsed = new int[need];
-        }
-    }
-
-    private static long[] emptyKeys(int size) {
-        long[] k = new long[size];
-        Arrays.fill(k, -1L);
-        return k;
-    }
-
-    /** Pairs the new tetrahedron faces sharing the edge (a, b) of the cavity boundary. */
-    private void link(int a, int b, int t, int face) {
-        if (a > b) { int x = a; a = b; b = x; }
-        long key = ((long) (a + 1) << 32) | (b + 1);
-        int mask = hKey.length - 1;
-        int h = (int) ((key * 0x9E3779B97F4A7C15L) >>> 40) & mask;
-        while (true) {
-            long k = hKey[h];
-            if (k == -1L) {
-                hKey[h] = key;
-                hVal[h] = 4 * t + face;
-                hUsed[hUsedLen++] = h;
-                return;
-            }
-            if (k == key) {
-                int other = hVal[h];
-                tn[4 * t + face] = other >> 2;
-                tn[other] = t;
-                hKey[h] = -2L; // tombstone: the edge is done (each boundary edge has two faces)
-                return;
-            }
-            h = (h + 1) & mask;
-        }
-    }
-
-    private void clearHash() {
-        for (int k = 0; k < hUsedLen; k++) hKey[hUsed[k]] = -1L;
-        hUsedLen = 0;
     }
 
     // ------------------------------------------------------------------ compaction
