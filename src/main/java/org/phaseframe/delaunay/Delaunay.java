@@ -84,13 +84,18 @@ public final class Delaunay {
     private int[] order = new int[0];
 
     // mesh: slots of 4 vertices (ranks, or INFINITE) and 4 neighbours (slots)
-    private int[] tv = new int[0];
-    private int[] tn = new int[0];
-    private int[] mark = new int[0];
+    /** Per slot t: vertices at [8t, 8t+4), neighbour slots at [8t+4, 8t+8) (one cache line per two). */
+    private int[] m = new int[0];
+    private int[] tets = new int[0];
+    private int[] nbrs = new int[0];
+    /** Per slot: 0, or IN / OUT while a cavity is being searched (reset after each insertion). */
+    private byte[] mark = new byte[0];
+    private static final byte IN = 1, OUT = 2;
+    private int[] outList = new int[64];
+    private int outLen;
     private int slots;
     private int[] free = new int[0];
     private int freeTop;
-    private int stamp;
     private int last;
     private long rng;
 
@@ -167,8 +172,7 @@ public final class Delaunay {
         ensureSlotCapacity(7 * n + 64);
         slots = 0;
         freeTop = 0;
-        stamp = 0;
-        Arrays.fill(mark, 0);
+        Arrays.fill(mark, (byte) 0);
         rng = 0x9E3779B97F4A7C15L;
 
         int start = initialSimplex();
@@ -195,10 +199,10 @@ public final class Delaunay {
     public int tetrahedronCount() { return tetCount; }
 
     /** Vertex indices, 4 per tetrahedron (live array, see the class comment). */
-    public int[] tetrahedra() { return tv; }
+    public int[] tetrahedra() { return tets; }
 
     /** Neighbours, 4 per tetrahedron; −1−h for hull face h (live array). */
-    public int[] neighbours() { return tn; }
+    public int[] neighbours() { return nbrs; }
 
     /** Number of hull faces. */
     public int hullFaceCount() { return hullCount; }
@@ -289,7 +293,7 @@ public final class Delaunay {
         }
         Arrays.sort(keys, 0, len);
         long mask = (1L << idxBits) - 1;
-        // stash the permutation in the upper part of keys' low bits: reuse mark-free temp via keys
+        // apply the sorted permutation, using keys as the temporary
         for (int k = 0; k < len; k++) keys[k] = idx[begin + (int) (keys[k] & mask)];
         for (int k = 0; k < len; k++) idx[begin + k] = (int) keys[k];
     }
@@ -321,8 +325,7 @@ public final class Delaunay {
 
     private void ensureSlotCapacity(int cap) {
         if (mark.length < cap) {
-            tv = Arrays.copyOf(tv, 4 * cap);
-            tn = Arrays.copyOf(tn, 4 * cap);
+            m = Arrays.copyOf(m, 8 * cap);
             mark = Arrays.copyOf(mark, cap);
             free = Arrays.copyOf(free, cap);
         }
@@ -335,21 +338,21 @@ public final class Delaunay {
     }
 
     private void setTet(int t, int a, int b, int c, int d) {
-        int o = 4 * t;
-        tv[o] = a; tv[o + 1] = b; tv[o + 2] = c; tv[o + 3] = d;
+        int o = 8 * t;
+        m[o] = a; m[o + 1] = b; m[o + 2] = c; m[o + 3] = d;
     }
 
     private boolean isGhost(int t) {
-        int o = 4 * t;
-        return tv[o] == INFINITE || tv[o + 1] == INFINITE || tv[o + 2] == INFINITE || tv[o + 3] == INFINITE;
+        int o = 8 * t;
+        return m[o] == INFINITE || m[o + 1] == INFINITE || m[o + 2] == INFINITE || m[o + 3] == INFINITE;
     }
 
     private int infinitePosition(int t) {
-        int o = 4 * t;
-        if (tv[o] == INFINITE) return 0;
-        if (tv[o + 1] == INFINITE) return 1;
-        if (tv[o + 2] == INFINITE) return 2;
-        return tv[o + 3] == INFINITE ? 3 : -1;
+        int o = 8 * t;
+        if (m[o] == INFINITE) return 0;
+        if (m[o + 1] == INFINITE) return 1;
+        if (m[o + 2] == INFINITE) return 2;
+        return m[o + 3] == INFINITE ? 3 : -1;
     }
 
     // ------------------------------------------------------------------ initial simplex
@@ -409,13 +412,13 @@ public final class Delaunay {
         }
         // link by brute-force face matching among the five tetrahedra
         int[] all = {t0, g[0], g[1], g[2], g[3]};
-        for (int x : all) for (int j = 0; j < 4; j++) tn[4 * x + j] = -1;
+        for (int x : all) for (int j = 0; j < 4; j++) m[4 + 8 * x + j] = -1;
         for (int x : all) for (int j = 0; j < 4; j++) {
-            if (tn[4 * x + j] >= 0) continue;
+            if (m[4 + 8 * x + j] >= 0) continue;
             for (int y : all) {
                 if (y == x) continue;
                 int k = matchingFace(x, j, y);
-                if (k >= 0) { tn[4 * x + j] = y; tn[4 * y + k] = x; break; }
+                if (k >= 0) { m[4 + 8 * x + j] = y; m[4 + 8 * y + k] = x; break; }
             }
         }
         last = t0;
@@ -428,8 +431,8 @@ public final class Delaunay {
             int found = 0;
             for (int a = 0; a < 4; a++) {
                 if (a == j) continue;
-                int va = tv[4 * x + a];
-                for (int b = 0; b < 4; b++) if (b != k && tv[4 * y + b] == va) { found++; break; }
+                int va = m[8 * x + a];
+                for (int b = 0; b < 4; b++) if (b != k && m[8 * y + b] == va) { found++; break; }
             }
             if (found == 3) return k;
         }
@@ -450,32 +453,33 @@ public final class Delaunay {
         int t = locate(v);
         int dup = nearVertex(t, v);
         if (dup >= 0) { merge(v, dup); return; }
-        stamp += 2;
-        int in = stamp, out = stamp + 1;
         if (!conflict(t, v)) {
             throw new TriangulationException(orig[v], "the located tetrahedron is not in conflict");
         }
         cavityLen = 0;
         bLen = 0;
         int sp = 0;
-        mark[t] = in;
+        outLen = 0;
+        mark[t] = IN;
         stack[sp++] = t;
         pushCavity(t);
         while (sp > 0) {
             int c = stack[--sp];
             for (int j = 0; j < 4; j++) {
-                int u = tn[4 * c + j];
-                int m = mark[u];
-                if (m == in) continue;
-                if (m != out) {
+                int u = m[4 + 8 * c + j];
+                byte mk = mark[u];
+                if (mk == IN) continue;
+                if (mk != OUT) {
                     if (conflict(u, v)) {
-                        mark[u] = in;
+                        mark[u] = IN;
                         if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
                         stack[sp++] = u;
                         pushCavity(u);
                         continue;
                     }
-                    mark[u] = out;
+                    mark[u] = OUT;
+                    if (outLen == outList.length) outList = Arrays.copyOf(outList, 2 * outLen);
+                    outList[outLen++] = u;
                 }
                 if (bLen == bTet.length) {
                     bTet = Arrays.copyOf(bTet, 2 * bLen);
@@ -490,60 +494,65 @@ public final class Delaunay {
         double best = mergeDistance2;
         dup = -1;
         for (int k = 0; k < bLen; k++) {
-            int o = 4 * bTet[k];
+            int o = 8 * bTet[k];
             for (int i = 0; i < 4; i++) {
-                int w = tv[o + i];
+                int w = m[o + i];
                 if (i == bFace[k] || w == INFINITE) continue;
                 double d2 = dist2(v, w);
                 if (d2 <= best) { best = d2; dup = w; }
             }
         }
-        if (dup >= 0) { merge(v, dup); return; }
+        for (int k = 0; k < outLen; k++) mark[outList[k]] = 0;
+        if (dup >= 0) {
+            for (int k = 0; k < cavityLen; k++) mark[cavity[k]] = 0;
+            merge(v, dup);
+            return;
+        }
         // star the cavity boundary from v: one new tetrahedron per boundary face, recorded in the
         // boundary face's slot of the (doomed) cavity tetrahedron so that rotation can find it
         int lastFinite = -1;
         for (int k = 0; k < bLen; k++) {
             int c = bTet[k], j = bFace[k];
-            int u = tn[4 * c + j];
+            int u = m[4 + 8 * c + j];
             int nt = newSlot(); // never a cavity slot: those are freed only after starring
-            int o = 4 * nt, oc = 4 * c;
-            tv[o] = tv[oc]; tv[o + 1] = tv[oc + 1]; tv[o + 2] = tv[oc + 2]; tv[o + 3] = tv[oc + 3];
-            tv[o + j] = v;
+            int o = 8 * nt, oc = 8 * c;
+            m[o] = m[oc]; m[o + 1] = m[oc + 1]; m[o + 2] = m[oc + 2]; m[o + 3] = m[oc + 3];
+            m[o + j] = v;
             mark[nt] = 0;
-            tn[o] = tn[o + 1] = tn[o + 2] = tn[o + 3] = -1;
-            tn[o + j] = u;
-            int ou = 4 * u;
-            if (tn[ou] == c) tn[ou] = nt;
-            else if (tn[ou + 1] == c) tn[ou + 1] = nt;
-            else if (tn[ou + 2] == c) tn[ou + 2] = nt;
-            else tn[ou + 3] = nt;
-            tn[oc + j] = nt;
+            m[4 + o] = m[4 + o + 1] = m[4 + o + 2] = m[4 + o + 3] = -1;
+            m[4 + o + j] = u;
+            int ou = 8 * u;
+            if (m[4 + ou] == c) m[4 + ou] = nt;
+            else if (m[4 + ou + 1] == c) m[4 + ou + 1] = nt;
+            else if (m[4 + ou + 2] == c) m[4 + ou + 2] = nt;
+            else m[4 + ou + 3] = nt;
+            m[4 + oc + j] = nt;
             bNew[k] = nt;
-            if (tv[oc] != INFINITE && tv[oc + 1] != INFINITE && tv[oc + 2] != INFINITE && tv[oc + 3] != INFINITE
-                    || tv[oc + j] == INFINITE) lastFinite = nt;
+            if (m[oc] != INFINITE && m[oc + 1] != INFINITE && m[oc + 2] != INFINITE && m[oc + 3] != INFINITE
+                    || m[oc + j] == INFINITE) lastFinite = nt;
         }
         // link the new tetrahedra to each other: the neighbour of new tetrahedron (c, j) across its
         // face opposite k is found by rotating around the edge of c other than j, k inside the cavity
         for (int b = 0; b < bLen; b++) {
             int c = bTet[b], j = bFace[b], nt = bNew[b];
-            int o = 4 * nt;
+            int o = 8 * nt;
             for (int k = 0; k < 4; k++) {
-                if (k == j || tn[o + k] >= 0) continue;
-                int cur = c, z = tv[4 * c + k], other = tv[4 * c + j];
+                if (k == j || m[4 + o + k] >= 0) continue;
+                int cur = c, z = m[8 * c + k], other = m[8 * c + j];
                 for (int guard = 0; ; guard++) {
-                    int oc = 4 * cur;
-                    int pz = tv[oc] == z ? 0 : tv[oc + 1] == z ? 1 : tv[oc + 2] == z ? 2 : 3;
-                    int nxt = tn[oc + pz];
-                    if (mark[nxt] != in) {
+                    int oc = 8 * cur;
+                    int pz = m[oc] == z ? 0 : m[oc + 1] == z ? 1 : m[oc + 2] == z ? 2 : 3;
+                    int nxt = m[4 + oc + pz];
+                    if (mark[nxt] != IN) {
                         // nxt is the new tetrahedron on boundary face (cur, pz); its face {v, edge} is opposite 'other'
-                        int on = 4 * nxt;
-                        int po = tv[on] == other ? 0 : tv[on + 1] == other ? 1 : tv[on + 2] == other ? 2 : 3;
-                        tn[o + k] = nxt;
-                        tn[on + po] = nt;
+                        int on = 8 * nxt;
+                        int po = m[on] == other ? 0 : m[on + 1] == other ? 1 : m[on + 2] == other ? 2 : 3;
+                        m[4 + o + k] = nxt;
+                        m[4 + on + po] = nt;
                         break;
                     }
-                    int on = 4 * nxt;
-                    int w = tn[on] == cur ? tv[on] : tn[on + 1] == cur ? tv[on + 1] : tn[on + 2] == cur ? tv[on + 2] : tv[on + 3];
+                    int on = 8 * nxt;
+                    int w = m[4 + on] == cur ? m[on] : m[4 + on + 1] == cur ? m[on + 1] : m[4 + on + 2] == cur ? m[on + 2] : m[on + 3];
                     z = other;
                     other = w;
                     cur = nxt;
@@ -553,7 +562,7 @@ public final class Delaunay {
         }
         for (int k = 0; k < cavityLen; k++) {
             int c = cavity[k];
-            tv[4 * c] = DEAD;
+            m[8 * c] = DEAD;
             mark[c] = 0;
             free[freeTop++] = c;
         }
@@ -575,7 +584,7 @@ public final class Delaunay {
         double best = mergeDistance2;
         int dup = -1;
         for (int i = 0; i < 4; i++) {
-            int w = tv[4 * t + i];
+            int w = m[8 * t + i];
             if (w == INFINITE) continue;
             double d2 = dist2(v, w);
             if (d2 <= best) { best = d2; dup = w; }
@@ -586,8 +595,8 @@ public final class Delaunay {
     /** Whether v is in conflict with (inside the perturbed circumsphere of) tetrahedron t. */
     private boolean conflict(int t, int v) {
         conflictTests++;
-        int o = 4 * t;
-        int a = tv[o], b = tv[o + 1], c = tv[o + 2], d = tv[o + 3];
+        int o = 8 * t;
+        int a = m[o], b = m[o + 1], c = m[o + 2], d = m[o + 3];
         if (a != INFINITE && b != INFINITE && c != INFINITE && d != INFINITE) {
             return Predicates.inspherePerturbed(pts, a, b, c, d, v, orig) > 0;
         }
@@ -600,9 +609,9 @@ public final class Delaunay {
         };
         if (s > 0) return true;
         if (s < 0) return false;
-        int f = tn[o + i];
-        int of = 4 * f;
-        return Predicates.inspherePerturbed(pts, tv[of], tv[of + 1], tv[of + 2], tv[of + 3], v, orig) > 0;
+        int f = m[4 + o + i];
+        int of = 8 * f;
+        return Predicates.inspherePerturbed(pts, m[of], m[of + 1], m[of + 2], m[of + 3], v, orig) > 0;
     }
 
     /**
@@ -611,16 +620,16 @@ public final class Delaunay {
      */
     private int locate(int v) {
         int t = last;
-        if (tv[4 * t] == DEAD) t = anyLive();
+        if (m[8 * t] == DEAD) t = anyLive();
         int ip = infinitePosition(t);
-        if (ip >= 0) t = tn[4 * t + ip];
+        if (ip >= 0) t = m[4 + 8 * t + ip];
         double px = pts[3 * v], py = pts[3 * v + 1], pz = pts[3 * v + 2];
         int prev = -1;
         long bound = 64L + 4L * (slots - freeTop);
         for (long step = 0; step < bound; step++) {
             walkSteps++;
-            int o = 4 * t;
-            int a = 3 * tv[o], b = 3 * tv[o + 1], c = 3 * tv[o + 2], d = 3 * tv[o + 3];
+            int o = 8 * t;
+            int a = 3 * m[o], b = 3 * m[o + 1], c = 3 * m[o + 2], d = 3 * m[o + 3];
             double ax = pts[a], ay = pts[a + 1], az = pts[a + 2];
             double bx = pts[b], by = pts[b + 1], bz = pts[b + 2];
             double cx = pts[c], cy = pts[c + 1], cz = pts[c + 2];
@@ -630,7 +639,7 @@ public final class Delaunay {
             int next = -1;
             for (int k = 0; k < 4; k++) {
                 int j = (r + k) & 3;
-                int u = tn[o + j];
+                int u = m[4 + o + j];
                 if (u == prev) continue;
                 double s = switch (j) {
                     case 0 -> Predicates.orient3d(px, py, pz, bx, by, bz, cx, cy, cz, dx, dy, dz);
@@ -650,19 +659,19 @@ public final class Delaunay {
     }
 
     private int anyLive() {
-        for (int t = 0; t < slots; t++) if (tv[4 * t] != DEAD && !isGhost(t)) return t;
+        for (int t = 0; t < slots; t++) if (m[8 * t] != DEAD && !isGhost(t)) return t;
         throw new IllegalStateException("no live tetrahedron");
     }
 
     /** Exhaustive location: any tetrahedron in conflict with v. */
     private int scanLocate(int v) {
         for (int t = 0; t < slots; t++) {
-            if (tv[4 * t] == DEAD) continue;
+            if (m[8 * t] == DEAD) continue;
             if (conflict(t, v)) return t;
         }
         // a point equal to a vertex conflicts with nothing; find the vertex
         for (int t = 0; t < slots; t++) {
-            if (tv[4 * t] == DEAD) continue;
+            if (m[8 * t] == DEAD) continue;
             if (nearVertex(t, v) >= 0) return t;
         }
         throw new TriangulationException(orig[v], "no tetrahedron is in conflict with the point");
@@ -672,40 +681,44 @@ public final class Delaunay {
 
     /**
      * Numbers finite tetrahedra 0..T−1 and hull faces 0..H−1 in slot order, writes hull faces,
-     * then compacts tv/tn in place with input indices and remapped neighbours.
+     * then writes the finite tetrahedra with input indices and remapped neighbours.
      */
     private void compact() {
         int nt = 0, nh = 0;
         for (int t = 0; t < slots; t++) {
-            if (tv[4 * t] == DEAD) { mark[t] = Integer.MIN_VALUE; continue; }
-            mark[t] = isGhost(t) ? -1 - nh++ : nt++;
+            if (m[8 * t] == DEAD) { free[t] = Integer.MIN_VALUE; continue; }
+            free[t] = isGhost(t) ? -1 - nh++ : nt++;
         }
         tetCount = nt;
         hullCount = nh;
+        if (tets.length < 4 * nt) {
+            tets = new int[4 * nt + 4 * (nt >> 3)];
+            nbrs = new int[tets.length];
+        }
         if (hull.length < 3 * nh) {
             hull = new int[3 * nh + 3 * (nh >> 2)];
             hullTet = new int[nh + (nh >> 2)];
         }
         for (int g = 0; g < slots; g++) {
-            int h = mark[g];
+            int h = free[g];
             if (h >= 0 || h == Integer.MIN_VALUE) continue;
             h = -1 - h;
-            int f = tn[4 * g + infinitePosition(g)];
-            int of = 4 * f;
-            int j = tn[of] == g ? 0 : tn[of + 1] == g ? 1 : tn[of + 2] == g ? 2 : 3;
+            int f = m[4 + 8 * g + infinitePosition(g)];
+            int of = 8 * f;
+            int j = m[4 + of] == g ? 0 : m[4 + of + 1] == g ? 1 : m[4 + of + 2] == g ? 2 : 3;
             int[] fv = FACE[j];
-            hull[3 * h] = orig[tv[of + fv[0]]];
-            hull[3 * h + 1] = orig[tv[of + fv[1]]];
-            hull[3 * h + 2] = orig[tv[of + fv[2]]];
-            hullTet[h] = mark[f];
+            hull[3 * h] = orig[m[of + fv[0]]];
+            hull[3 * h + 1] = orig[m[of + fv[1]]];
+            hull[3 * h + 2] = orig[m[of + fv[2]]];
+            hullTet[h] = free[f];
         }
         for (int t = 0; t < slots; t++) {
-            int k = mark[t];
+            int k = free[t];
             if (k < 0) continue; // dead or ghost
-            int o = 4 * t, ok = 4 * k;
+            int o = 8 * t, ok = 4 * k;
             for (int i = 0; i < 4; i++) {
-                tv[ok + i] = orig[tv[o + i]];
-                tn[ok + i] = mark[tn[o + i]];
+                tets[ok + i] = orig[m[o + i]];
+                nbrs[ok + i] = free[m[4 + o + i]];
             }
         }
     }
