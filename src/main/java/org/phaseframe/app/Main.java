@@ -33,6 +33,7 @@ public final class Main {
         }
         List<String> rest = Arrays.asList(argv).subList(1, argv.length);
         Command command = switch (argv[0]) {
+            case "tetrahedralize" -> new TetrahedralizeCommand();
             default -> null;
         };
         if (command == null) {
@@ -63,6 +64,10 @@ public final class Main {
                                  [--temperature T] [--emitter x,y,z,size] [--repair]
                       Emit N particles, run G Brownian gas steps inside the volume, write
                       DIR/report.json and DIR/particles.csv.
+                  phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K]
+                      Delaunay tetrahedralisation of points (one x,y,z per line, optional
+                      header); writes one tetrahedron per line as 0-based indices i,j,k,l and
+                      prints points=N tetrahedra=M seconds=S (median build time of K builds).
                   phaseframe help
                       This list.
 

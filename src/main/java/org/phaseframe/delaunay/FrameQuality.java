@@ -1,0 +1,160 @@
+package org.phaseframe.delaunay;
+
+import java.util.Arrays;
+
+/**
+ * Quality measures of a tetrahedral frame (thesis, "Inter-particle forces - liquid", Equation 1;
+ * names as in PRODUCT.md "Measures").
+ *
+ * <ul>
+ * <li><b>radius ratio</b> ρ = 3·r_in/R_circ per tetrahedron: 1 for the regular tetrahedron, 0 for
+ * a flat one. The thesis's r/R is ρ/3.</li>
+ * <li><b>equilateral fitness</b> εg = (1/m)·Σ(A − r_i/R_i) with A = 1/3 (Equation 1; Shimada and
+ * Gossard 1995 with the thesis's correction of A): 0 for a mesh of regular tetrahedra, up to 1/3.</li>
+ * <li>radius ratio minimum, 1st percentile (nearest rank: the ⌈0.01·m⌉-th smallest) and mean.</li>
+ * <li><b>slivers</b>: tetrahedra with ρ &lt; {@link #SLIVER_RADIUS_RATIO} (0.1, i.e. r/R &lt; 1/30).
+ * This counts every badly flat element — slivers proper, caps, needles and wedges alike — since all
+ * are useless as structure; the name follows common mesh-quality reports.</li>
+ * <li>edge (member) length mean, population standard deviation and CV = std/mean, over visible
+ * edges (the thesis's "check 1": equal edge lengths).</li>
+ * <li>node valence (visible edges per vertex): min, max, mean over points that are vertices.</li>
+ * </ul>
+ *
+ * <p>Units: lengths in the points' units; ratios dimensionless. Cost O(T log T) (the percentile
+ * sort) + O(E). Reuses its scratch array across calls; not thread-safe.
+ */
+public final class FrameQuality {
+
+    /** Radius ratio ρ below which a tetrahedron counts as a sliver. */
+    public static final double SLIVER_RADIUS_RATIO = 0.1;
+
+    /** The constant A of Equation 1 for tetrahedra. */
+    public static final double A = 1.0 / 3.0;
+
+    private double[] ratios = new double[0];
+
+    /**
+     * The measures of one frame. Lengths in the points' units.
+     *
+     * @param edges           visible edges measured
+     * @param p01RadiusRatio  1st-percentile radius ratio (nearest rank)
+     */
+    public record Report(int tetrahedra, double equilateralFitness, double minRadiusRatio, double p01RadiusRatio,
+                         double meanRadiusRatio, int slivers, int edges, double meanEdgeLength, double edgeLengthStd,
+                         double edgeLengthCV, double minEdgeLength, double maxEdgeLength, int minValence,
+                         int maxValence, double meanValence) {}
+
+    /** Measures the last build of {@code d} with the edges of {@code topology} (built from d). */
+    public Report measure(Delaunay d, Topology topology) {
+        return measure(d.points(), d.tetrahedra(), d.tetrahedronCount(), topology);
+    }
+
+    /**
+     * Measures {@code tetCount} tetrahedra of {@code tets} over points {@code xyz}; edge and
+     * valence figures come from {@code topology} (its visible edges), or are zero when it is null.
+     */
+    public Report measure(double[] xyz, int[] tets, int tetCount, Topology topology) {
+        if (ratios.length < tetCount) ratios = new double[tetCount];
+        double sumRho = 0, minRho = Double.POSITIVE_INFINITY;
+        int slivers = 0;
+        for (int t = 0; t < tetCount; t++) {
+            double rho = radiusRatio(xyz, tets[4 * t], tets[4 * t + 1], tets[4 * t + 2], tets[4 * t + 3]);
+            ratios[t] = rho;
+            sumRho += rho;
+            minRho = Math.min(minRho, rho);
+            if (rho < SLIVER_RADIUS_RATIO) slivers++;
+        }
+        double meanRho = tetCount > 0 ? sumRho / tetCount : 0;
+        double fitness = tetCount > 0 ? A - meanRho / 3 : 0;
+        double p01 = 0;
+        if (tetCount > 0) {
+            Arrays.sort(ratios, 0, tetCount);
+            p01 = ratios[Math.max(0, (int) Math.ceil(0.01 * tetCount) - 1)];
+        } else {
+            minRho = 0;
+        }
+        int edges = 0;
+        double sum = 0, sum2 = 0, minL = 0, maxL = 0, meanL = 0, std = 0, cv = 0;
+        int minVal = 0, maxVal = 0;
+        double meanVal = 0;
+        if (topology != null) {
+            int[] ed = topology.edges();
+            // two passes (mean, then deviations) for an accurate standard deviation
+            minL = Double.POSITIVE_INFINITY;
+            maxL = -Double.MAX_VALUE;
+            for (int e = 0; e < topology.edgeCount(); e++) {
+                if (topology.isHidden(e)) continue;
+                double l = length(xyz, ed[2 * e], ed[2 * e + 1]);
+                sum += l;
+                minL = Math.min(minL, l);
+                maxL = Math.max(maxL, l);
+                edges++;
+            }
+            if (edges > 0) {
+                meanL = sum / edges;
+                for (int e = 0; e < topology.edgeCount(); e++) {
+                    if (topology.isHidden(e)) continue;
+                    double dl = length(xyz, ed[2 * e], ed[2 * e + 1]) - meanL;
+                    sum2 += dl * dl;
+                }
+                std = Math.sqrt(sum2 / edges);
+                cv = meanL > 0 ? std / meanL : 0;
+            } else {
+                minL = maxL = 0;
+            }
+            int[] off = topology.offsets(), adjE = topology.adjacencyEdge();
+            int vertices = 0;
+            long total = 0;
+            minVal = Integer.MAX_VALUE;
+            for (int p = 0; p < topology.pointCount(); p++) {
+                if (off[p + 1] == off[p]) continue;
+                int val = 0;
+                for (int s = off[p]; s < off[p + 1]; s++) if (!topology.isHidden(adjE[s])) val++;
+                vertices++;
+                total += val;
+                minVal = Math.min(minVal, val);
+                maxVal = Math.max(maxVal, val);
+            }
+            if (vertices == 0) minVal = 0;
+            meanVal = vertices > 0 ? (double) total / vertices : 0;
+        }
+        return new Report(tetCount, fitness, minRho, p01, meanRho, slivers, edges, meanL, std, cv, minL, maxL,
+                minVal, maxVal, meanVal);
+    }
+
+    /**
+     * Radius ratio ρ = 3·r_in/R_circ of the tetrahedron (a, b, c, d) of {@code xyz}: 1 when regular,
+     * 0 when flat (also returned for a degenerate one). Orientation does not matter.
+     */
+    public static double radiusRatio(double[] xyz, int a, int b, int c, int d) {
+        double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
+        double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
+        double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
+        double wx = xyz[3 * d] - ax, wy = xyz[3 * d + 1] - ay, wz = xyz[3 * d + 2] - az;
+        // cross products
+        double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
+        double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
+        double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
+        double six = ux * vwx + uy * vwy + uz * vwz; // 6·signed volume
+        double vol6 = Math.abs(six);
+        if (vol6 == 0) return 0;
+        // faces: abc = |u×v|/2, abd = |w×u|/2, acd = |v×w|/2, bcd = |(v−u)×(w−u)|/2
+        double px = vx - ux, py = vy - uy, pz = vz - uz;
+        double qx = wx - ux, qy = wy - uy, qz = wz - uz;
+        double bx = py * qz - pz * qy, by = pz * qx - px * qz, bz = px * qy - py * qx;
+        double area2 = Math.sqrt(uvx * uvx + uvy * uvy + uvz * uvz) + Math.sqrt(wux * wux + wuy * wuy + wuz * wuz)
+                + Math.sqrt(vwx * vwx + vwy * vwy + vwz * vwz) + Math.sqrt(bx * bx + by * by + bz * bz);
+        // r_in = 3V / S = (vol6 / 2) / (area2 / 2) = vol6 / area2
+        double rIn = vol6 / area2;
+        // circumcentre offset from a: (|u|²(v×w) + |v|²(w×u) + |w|²(u×v)) / (2·six)
+        double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
+        double cx = uu * vwx + vv * wux + ww * uvx, cy = uu * vwy + vv * wuy + ww * uvy, cz = uu * vwz + vv * wuz + ww * uvz;
+        double rCirc = Math.sqrt(cx * cx + cy * cy + cz * cz) / (2 * vol6);
+        return 3 * rIn / rCirc;
+    }
+
+    private static double length(double[] xyz, int i, int j) {
+        double dx = xyz[3 * i] - xyz[3 * j], dy = xyz[3 * i + 1] - xyz[3 * j + 1], dz = xyz[3 * i + 2] - xyz[3 * j + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+}
