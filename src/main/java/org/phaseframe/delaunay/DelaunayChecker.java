@@ -155,9 +155,10 @@ public final class DelaunayChecker {
                 int o = 4 * t;
                 for (int i = 0; i < 4; i++) {
                     int nb = nbrs[o + i];
-                    if (nb <= t) continue; // each internal face once (hull faces are negative)
+                    if (nb <= t || nb >= tetCount) continue; // each internal face once (hull faces are negative)
                     int w = -1;
                     for (int j = 0; j < 4; j++) if (nbrs[4 * nb + j] == t) w = tets[4 * nb + j];
+                    if (w < 0) continue; // reported above
                     if (insphere(xyz, tets[o], tets[o + 1], tets[o + 2], tets[o + 3], w) > 0) {
                         p.add("vertex " + w + " of tetrahedron " + nb + " is inside the circumsphere of its neighbour " + t);
                     }

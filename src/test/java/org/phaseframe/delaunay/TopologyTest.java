@@ -1,0 +1,148 @@
+package org.phaseframe.delaunay;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
+import org.junit.jupiter.api.Test;
+
+/** Edges, CSR neighbours, hidden flags and k-step neighbourhoods against naive references. */
+class TopologyTest {
+
+    private static final long SEED = 4242L;
+
+    /** Naive edge set from the tetrahedra. */
+    static Set<Long> naiveEdges(Delaunay d) {
+        Set<Long> s = new HashSet<>();
+        int[] t = d.tetrahedra();
+        for (int k = 0; k < d.tetrahedronCount(); k++) {
+            for (int i = 0; i < 4; i++) for (int j = i + 1; j < 4; j++) {
+                int a = Math.min(t[4 * k + i], t[4 * k + j]), b = Math.max(t[4 * k + i], t[4 * k + j]);
+                s.add(((long) a << 32) | b);
+            }
+        }
+        return s;
+    }
+
+    /** BFS over a naive adjacency list, skipping hidden edges when asked. */
+    static Set<Integer> bfs(List<Set<Integer>> adj, int p, int k, Set<Long> hidden) {
+        Set<Integer> seen = new TreeSet<>();
+        seen.add(p);
+        ArrayDeque<int[]> q = new ArrayDeque<>();
+        q.add(new int[] {p, 0});
+        while (!q.isEmpty()) {
+            int[] cur = q.poll();
+            if (cur[1] == k) continue;
+            for (int w : adj.get(cur[0])) {
+                long key = ((long) Math.min(cur[0], w) << 32) | Math.max(cur[0], w);
+                if (hidden.contains(key) || !seen.add(w)) continue;
+                q.add(new int[] {w, cur[1] + 1});
+            }
+        }
+        seen.remove(p);
+        return seen;
+    }
+
+    @Test
+    void edgesAreUniqueSortedAndMatchTheTetrahedra() {
+        double[] xyz = PointSets.random(SEED, 2000);
+        Delaunay d = new Delaunay();
+        d.build(xyz, 2000);
+        Topology topo = new Topology();
+        topo.build(d);
+        Set<Long> naive = naiveEdges(d);
+        assertEquals(naive.size(), topo.edgeCount());
+        int[] e = topo.edges();
+        long prev = -1;
+        for (int k = 0; k < topo.edgeCount(); k++) {
+            assertTrue(e[2 * k] < e[2 * k + 1]);
+            long key = ((long) e[2 * k] << 32) | e[2 * k + 1];
+            assertTrue(key > prev, "sorted and unique");
+            prev = key;
+            assertTrue(naive.contains(key));
+            assertEquals(k, topo.edgeIndex(e[2 * k], e[2 * k + 1]));
+            assertEquals(k, topo.edgeIndex(e[2 * k + 1], e[2 * k]));
+        }
+        // CSR: each point's neighbours ascending, edge index consistent
+        int[] off = topo.offsets(), adj = topo.adjacency(), adjE = topo.adjacencyEdge();
+        for (int p = 0; p < 2000; p++) {
+            for (int s = off[p]; s < off[p + 1]; s++) {
+                if (s > off[p]) assertTrue(adj[s] > adj[s - 1]);
+                int k = adjE[s];
+                assertTrue((e[2 * k] == p && e[2 * k + 1] == adj[s]) || (e[2 * k + 1] == p && e[2 * k] == adj[s]));
+            }
+        }
+        assertEquals(-1, topo.edgeIndex(0, 0));
+    }
+
+    @Test
+    void kStepNeighbourhoodsMatchBreadthFirstSearch() {
+        int n = 1500;
+        double[] xyz = PointSets.random(SEED + 1, n);
+        Delaunay d = new Delaunay();
+        d.build(xyz, n);
+        Topology topo = new Topology();
+        topo.build(d);
+        List<Set<Integer>> adj = new ArrayList<>();
+        for (int p = 0; p < n; p++) adj.add(new TreeSet<>());
+        for (long key : naiveEdges(d)) {
+            int a = (int) (key >>> 32), b = (int) key;
+            adj.get(a).add(b);
+            adj.get(b).add(a);
+        }
+        // hide every 7th edge for the skipHidden variant
+        Set<Long> hidden = new HashSet<>();
+        for (int e = 0; e < topo.edgeCount(); e += 7) {
+            topo.setHidden(e, true);
+            hidden.add(((long) topo.edges()[2 * e] << 32) | topo.edges()[2 * e + 1]);
+        }
+        assertEquals(hidden.size(), topo.hiddenCount());
+        int[] dest = new int[n];
+        for (int p = 0; p < n; p += 97) {
+            for (int k = 1; k <= 4; k++) {
+                int c = topo.neighbourhood(p, k, false, dest);
+                assertEquals(bfs(adj, p, k, Set.of()), new TreeSet<>(asList(dest, c)), "p=" + p + " k=" + k);
+                assertEquals(c, new HashSet<>(asList(dest, c)).size(), "no duplicates");
+                int h = topo.neighbourhood(p, k, true, dest);
+                assertEquals(bfs(adj, p, k, hidden), new TreeSet<>(asList(dest, h)), "hidden, p=" + p + " k=" + k);
+            }
+            assertEquals(topo.valence(p), topo.neighbourhood(p, 1, false, dest));
+            assertEquals(0, topo.neighbourhood(p, 0, false, dest));
+        }
+        assertThrows(IllegalArgumentException.class, () -> topo.neighbourhood(0, 3, false, new int[2]));
+    }
+
+    @Test
+    void rebuildReusesArrays() {
+        int n = 3000;
+        double[] xyz = PointSets.random(SEED + 2, n);
+        Delaunay d = new Delaunay();
+        Topology topo = new Topology();
+        d.build(xyz, n);
+        topo.build(d);
+        int[] edges = topo.edges(), adj = topo.adjacency(), off = topo.offsets();
+        for (int i = 0; i < xyz.length; i++) xyz[i] *= 1.0001;
+        d.build(xyz, n);
+        topo.setHidden(0, true);
+        topo.build(d);
+        assertSame(edges, topo.edges());
+        assertSame(adj, topo.adjacency());
+        assertSame(off, topo.offsets());
+        assertEquals(0, topo.hiddenCount(), "a rebuild clears hidden flags");
+        assertEquals(naiveEdges(d).size(), topo.edgeCount());
+    }
+
+    private static List<Integer> asList(int[] a, int count) {
+        List<Integer> l = new ArrayList<>();
+        for (int v : Arrays.copyOf(a, count)) l.add(v);
+        return l;
+    }
+}
