@@ -31,8 +31,10 @@ import org.phaseframe.geom.Tolerances;
  * reused — copy what you keep):
  * <ul>
  * <li>{@link #tetrahedra()}: 4 input point indices per tetrahedron, tetrahedron t at
- * [4t, 4t+4), every one positively oriented ({@code Predicates.orient3d > 0}); only the first
- * {@code 4·tetrahedronCount()} entries are meaningful.</li>
+ * [4t, 4t+4), every one positively oriented in Shewchuk's sense ({@code Predicates.orient3d > 0},
+ * i.e. det[v0−v3; v1−v3; v2−v3] &gt; 0 — note that the right-handed triple product
+ * (v1−v0)·((v2−v0)×(v3−v0)) is then <em>negative</em>); only the first
+ * {@code 4·tetrahedronCount()} entries are meaningful. Order: deterministic for a given input.</li>
  * <li>{@link #neighbours()}: per tetrahedron 4 entries, entry i the tetrahedron across the face
  * opposite vertex i; a negative entry −1−h names hull face h instead.</li>
  * <li>{@link #hullFaces()}: 3 point indices per hull face, counter-clockwise seen from outside
@@ -522,10 +524,7 @@ public final class Delaunay {
             m[4 + o] = m[4 + o + 1] = m[4 + o + 2] = m[4 + o + 3] = -1;
             m[4 + o + j] = u;
             int ou = 8 * u;
-            if (m[4 + ou] == c) m[4 + ou] = nt;
-            else if (m[4 + ou + 1] == c) m[4 + ou + 1] = nt;
-            else if (m[4 + ou + 2] == c) m[4 + ou + 2] = nt;
-            else m[4 + ou + 3] = nt;
+            m[4 + ou + slotOf(m, 4 + ou, c)] = nt;
             m[4 + oc + j] = nt;
             bNew[k] = nt;
             if (m[oc] != INFINITE && m[oc + 1] != INFINITE && m[oc + 2] != INFINITE && m[oc + 3] != INFINITE
@@ -541,18 +540,18 @@ public final class Delaunay {
                 int cur = c, z = m[8 * c + k], other = m[8 * c + j];
                 for (int guard = 0; ; guard++) {
                     int oc = 8 * cur;
-                    int pz = m[oc] == z ? 0 : m[oc + 1] == z ? 1 : m[oc + 2] == z ? 2 : 3;
+                    int pz = slotOf(m, oc, z);
                     int nxt = m[4 + oc + pz];
                     if (mark[nxt] != IN) {
                         // nxt is the new tetrahedron on boundary face (cur, pz); its face {v, edge} is opposite 'other'
                         int on = 8 * nxt;
-                        int po = m[on] == other ? 0 : m[on + 1] == other ? 1 : m[on + 2] == other ? 2 : 3;
+                        int po = slotOf(m, on, other);
                         m[4 + o + k] = nxt;
                         m[4 + on + po] = nt;
                         break;
                     }
                     int on = 8 * nxt;
-                    int w = m[4 + on] == cur ? m[on] : m[4 + on + 1] == cur ? m[on + 1] : m[4 + on + 2] == cur ? m[on + 2] : m[on + 3];
+                    int w = m[on + slotOf(m, 4 + on, cur)];
                     z = other;
                     other = w;
                     cur = nxt;
@@ -567,6 +566,11 @@ public final class Delaunay {
             free[freeTop++] = c;
         }
         if (lastFinite >= 0) last = lastFinite;
+    }
+
+    /** Position (0..3) of x among a[o..o+3], assuming it is there; branch-free. */
+    private static int slotOf(int[] a, int o, int x) {
+        return (a[o + 1] == x ? 1 : 0) + (a[o + 2] == x ? 2 : 0) + (a[o + 3] == x ? 3 : 0);
     }
 
     private void pushCavity(int t) {

@@ -1,0 +1,92 @@
+package org.phaseframe.bench;
+
+import java.util.SplittableRandom;
+import java.util.concurrent.TimeUnit;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Level;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.TearDown;
+import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.geom.Predicates;
+
+/**
+ * Delaunay build throughput on uniform random points in the unit cube (single thread), and the
+ * rebuild of a moving 5,000-point set reusing one {@link Delaunay}. Points/s = n / (ms/op) × 1000.
+ * Run: {@code bench/run DelaunayBench -f 1 -wi 2 -i 3}.
+ */
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.MILLISECONDS)
+@Fork(value = 1, jvmArgsAppend = {"-Xmx8g"})
+public class DelaunayBench {
+
+    @State(Scope.Benchmark)
+    public static class Uniform {
+        @Param({"10000", "100000", "1000000"})
+        public int n;
+        double[] xyz;
+        Delaunay d;
+        long exact0, builds;
+        long conflicts;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            SplittableRandom r = new SplittableRandom(2024);
+            xyz = new double[3 * n];
+            for (int i = 0; i < xyz.length; i++) xyz[i] = r.nextDouble();
+            d = new Delaunay();
+            exact0 = Predicates.exactCalls();
+        }
+
+        @TearDown(Level.Trial)
+        public void report() {
+            long exact = Predicates.exactCalls() - exact0;
+            System.out.printf("%n[DelaunayBench n=%d] tetrahedra=%d builds=%d exact calls/build=%.1f conflict tests/build=%d exact rate=%.2e%n",
+                    n, d.tetrahedronCount(), builds, builds == 0 ? 0.0 : (double) exact / builds, conflicts,
+                    conflicts == 0 ? 0.0 : (double) exact / builds / conflicts);
+        }
+    }
+
+    @Benchmark
+    public int build(Uniform s) {
+        s.d.build(s.xyz, s.n);
+        s.builds++;
+        s.conflicts = s.d.stats().conflictTests();
+        return s.d.tetrahedronCount();
+    }
+
+    @State(Scope.Benchmark)
+    public static class Moving {
+        final int n = 5000;
+        double[] xyz;
+        Delaunay d;
+        SplittableRandom r;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            r = new SplittableRandom(7);
+            xyz = new double[3 * n];
+            for (int i = 0; i < xyz.length; i++) xyz[i] = r.nextDouble();
+            d = new Delaunay();
+            d.build(xyz, n);
+        }
+
+        @Setup(Level.Invocation)
+        public void move() {
+            // a liquid-state step: every particle moves a little (about 1 % of the spacing)
+            for (int i = 0; i < xyz.length; i++) xyz[i] += (r.nextDouble() - 0.5) * 5e-4;
+        }
+    }
+
+    @Benchmark
+    public int rebuild5000(Moving s) {
+        s.d.build(s.xyz, s.n);
+        return s.d.tetrahedronCount();
+    }
+}
