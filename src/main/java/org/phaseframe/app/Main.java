@@ -64,10 +64,11 @@ public final class Main {
                                  [--temperature T] [--emitter x,y,z,size] [--repair]
                       Emit N particles, run G Brownian gas steps inside the volume, write
                       DIR/report.json and DIR/particles.csv.
-                  phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K]
+                  phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K] [--check]
                       Delaunay tetrahedralisation of points (one x,y,z per line, optional
                       header); writes one tetrahedron per line as 0-based indices i,j,k,l and
-                      prints points=N tetrahedra=M seconds=S (median build time of K builds).
+                      prints points=N tetrahedra=M seconds=S (median build time of K builds);
+                      --check verifies the result exactly first (verdict on stderr).
                   phaseframe help
                       This list.
 

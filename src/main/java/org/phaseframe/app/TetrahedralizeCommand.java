@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.delaunay.DelaunayChecker;
 import org.phaseframe.delaunay.DegeneratePointSetException;
 import org.phaseframe.io.BadInputException;
 import org.phaseframe.io.PointsCsv;
@@ -23,16 +24,17 @@ import org.phaseframe.io.PointsCsv;
  * {@code points=N tetrahedra=M seconds=S}, S being the median build time in seconds (no file I/O).
  * Points closer than the weld tolerance are merged; a note on stderr says how many. Bad input —
  * unreadable or malformed file, fewer than 4 points, all points coplanar — is a
- * {@link BadInputException}; nothing is written then.
+ * {@link BadInputException}; nothing is written then. With {@code --check} the result is verified by
+ * {@link DelaunayChecker} (local mode, exact) before writing, the verdict going to stderr.
  */
 final class TetrahedralizeCommand implements Main.Command {
 
     @Override
     public int run(List<String> words, PrintStream out, PrintStream err) throws BadInputException, IOException {
-        Args args = Args.parse(words, Set.of("out", "repeat"), Set.of());
+        Args args = Args.parse(words, Set.of("out", "repeat"), Set.of("check"));
         if (args.positional().size() != 1) {
             throw new BadInputException("expected one POINTS.csv argument, got " + args.positional().size()
-                    + " (usage: phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K])");
+                    + " (usage: phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K] [--check])");
         }
         Path in = Path.of(args.positional().get(0));
         Path outFile = Path.of(args.required("out"));
@@ -55,6 +57,13 @@ final class TetrahedralizeCommand implements Main.Command {
         }
         Arrays.sort(seconds);
         double median = repeat % 2 == 1 ? seconds[repeat / 2] : 0.5 * (seconds[repeat / 2 - 1] + seconds[repeat / 2]);
+        if (args.has("check")) {
+            long c0 = System.nanoTime();
+            DelaunayChecker.Report rep = DelaunayChecker.check(d, DelaunayChecker.Mode.LOCAL);
+            err.println(String.format(Locale.ROOT, "phaseframe tetrahedralize: check (local, exact): %s in %.1f s",
+                    rep, (System.nanoTime() - c0) * 1e-9));
+            if (!rep.valid()) throw new IllegalStateException("the tetrahedralisation failed its integrity check: " + rep.problems().get(0));
+        }
         PointsCsv.writeTuples(outFile, d.tetrahedra(), d.tetrahedronCount(), 4);
         if (d.mergedCount() > 0) {
             int[] m = d.mergedInto();
