@@ -102,6 +102,7 @@ public final class Delaunay {
     private long rng;
 
     // cavity scratch
+    private final int[] initV = new int[4], initW = new int[4], initAll = new int[5];
     private int[] stack = new int[64];
     private int[] cavity = new int[64];
     private int cavityLen;
@@ -401,19 +402,20 @@ public final class Delaunay {
         // T0 and its ghosts: ghost i = T0 with vertex i replaced by INFINITE and two others swapped
         int t0 = newSlot();
         setTet(t0, a, b, c, d);
-        int[] v = {a, b, c, d};
-        int[] g = new int[4];
+        int[] v = initV, w = initW, all = initAll;
+        v[0] = a; v[1] = b; v[2] = c; v[3] = d;
+        all[0] = t0;
         for (int i = 0; i < 4; i++) {
-            g[i] = newSlot();
-            int[] w = v.clone();
+            int g = newSlot();
+            all[i + 1] = g;
+            System.arraycopy(v, 0, w, 0, 4);
             w[i] = INFINITE;
-            // swap the two vertices of positions (i+1)&3 and (i+2)&3 to reverse the orientation
+            // swap the vertices at positions (i+1)&3 and (i+2)&3 to reverse the orientation
             int p = (i + 1) & 3, q = (i + 2) & 3;
             int tmp = w[p]; w[p] = w[q]; w[q] = tmp;
-            setTet(g[i], w[0], w[1], w[2], w[3]);
+            setTet(g, w[0], w[1], w[2], w[3]);
         }
         // link by brute-force face matching among the five tetrahedra
-        int[] all = {t0, g[0], g[1], g[2], g[3]};
         for (int x : all) for (int j = 0; j < 4; j++) m[4 + 8 * x + j] = -1;
         for (int x : all) for (int j = 0; j < 4; j++) {
             if (m[4 + 8 * x + j] >= 0) continue;
