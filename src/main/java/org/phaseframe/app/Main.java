@@ -33,6 +33,7 @@ public final class Main {
         }
         List<String> rest = Arrays.asList(argv).subList(1, argv.length);
         Command command = switch (argv[0]) {
+            case "fill" -> new FillCommand();
             case "tetrahedralize" -> new TetrahedralizeCommand();
             default -> null;
         };

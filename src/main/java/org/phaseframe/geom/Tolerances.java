@@ -32,6 +32,16 @@ public record Tolerances(double scale, double weld, double nudge, double area, d
         return new Tolerances(diagonal, weld, weld, weld * weld, RELATIVE);
     }
 
+    /** Distance under which a point touches a face, edge or vertex of the boundary (m): 1e-7 of the scale. */
+    public double contact() { return 100 * weld; }
+
+    /**
+     * Distance by which fixed particles on the boundary are moved into the volume (thesis "Adapted
+     * Delaunay tetrahedralisation"), so that edges between them are classified by their geometry,
+     * not by round-off (m): 1e-5 of the scale. Their exact positions are restored on export.
+     */
+    public double inwardOffset() { return 10_000 * weld; }
+
     /** The tolerances for a box of points. */
     public static Tolerances forBounds(Aabb box) {
         return forScale(box.diagonal());

@@ -1,0 +1,175 @@
+package org.phaseframe.delaunay;
+
+import java.util.Arrays;
+import org.phaseframe.boundary.Boundary;
+
+/**
+ * The thesis's adapted Delaunay tetrahedralisation ("Adapted Delaunay tetrahedralisation"): the
+ * plain DT of the particles, filtered so that the frame stays inside a concave volume.
+ *
+ * <ul>
+ * <li><b>Crossing edges.</b> Every DT edge is tested against the boundary; an edge that leaves the
+ * volume is <em>hidden</em> (kept for the force topology, not a member) unless it is no longer than
+ * the allowable intersecting edge length. The length of each edge outside the volume is kept for
+ * the liquid's boundary force reduction (Figure 24), so the test is shared as in the thesis.</li>
+ * <li><b>Peeling.</b> Starting from the convex hull, a tetrahedron on the current hull is rejected
+ * when it is flat (r/R below the threshold, 0 to 1/3) or when its centroid lies outside the volume;
+ * its other faces then become hull faces and the tetrahedra behind them are examined in turn. So
+ * the kept tetrahedra, and their hull faces, follow a concave boundary. Flat tetrahedra enclosed by
+ * kept ones are kept: rejecting them would open holes inside the frame.</li>
+ * <li><b>Members.</b> The frame's members are the edges of kept tetrahedra; members that are hidden
+ * carry no load. Edges that belong to rejected tetrahedra only are not part of the frame.</li>
+ * </ul>
+ *
+ * <p>Endpoints are assumed inside the volume (fixed boundary particles are offset inward, see
+ * {@code SurfaceContact}); a segment between two inside points leaves the volume exactly when it
+ * crosses a face from inside, which the one-sided {@link Boundary#firstHit} reports. The outside
+ * length is measured from the first exit to the last re-entry (found by the reverse query), which
+ * counts any inside stretch between two excursions as outside: an over-estimate only for edges
+ * that leave the volume twice.
+ *
+ * <p>Rebuilding reuses arrays. Not thread-safe.
+ */
+public final class AdaptedFrame {
+
+    private int edgeCount;
+    private boolean[] crossing = new boolean[0];
+    private double[] outside = new double[0];
+    private boolean[] kept = new boolean[0];
+    private boolean[] member = new boolean[0];
+    private int keptCount;
+    private int memberCount;
+    private int hiddenMemberCount;
+    private int[] queue = new int[0];
+    private boolean[] queued = new boolean[0];
+    private final double[] hit = new double[4];
+
+    /**
+     * Classifies the edges and tetrahedra of {@code d} (whose edge graph is {@code topo}) against
+     * {@code boundary}, and sets the hidden flags of {@code topo}.
+     *
+     * @param allowedCrossing allowable intersecting edge length (m), ≥ 0
+     * @param minRatio        r/R threshold for flat tetrahedra, in [0, 1/3] (ρ/3; 0 rejects none)
+     */
+    public void build(Delaunay d, Topology topo, Boundary boundary, double allowedCrossing, double minRatio) {
+        if (!(allowedCrossing >= 0)) throw new IllegalArgumentException("allowable intersecting edge length must be ≥ 0, got " + allowedCrossing);
+        if (!(minRatio >= 0 && minRatio <= 1.0 / 3)) throw new IllegalArgumentException("minimum radius ratio r/R must be in [0, 1/3], got " + minRatio);
+        double[] p = d.points();
+        edgeCount = topo.edgeCount();
+        if (crossing.length < edgeCount) {
+            crossing = new boolean[edgeCount + edgeCount / 4];
+            outside = new double[crossing.length];
+            member = new boolean[crossing.length];
+        }
+        int[] e = topo.edges();
+        for (int k = 0; k < edgeCount; k++) {
+            int i = e[2 * k], j = e[2 * k + 1];
+            double out = outsideLength(boundary, p, i, j);
+            outside[k] = out;
+            crossing[k] = out > 0;
+            topo.setHidden(k, out > 0 && length(p, i, j) > allowedCrossing);
+        }
+        peel(d, boundary, minRatio);
+        Arrays.fill(member, 0, edgeCount, false);
+        int[] t = d.tetrahedra();
+        for (int s = 0; s < d.tetrahedronCount(); s++) {
+            if (!kept[s]) continue;
+            for (int a = 0; a < 4; a++) {
+                for (int b = a + 1; b < 4; b++) member[topo.edgeIndex(t[4 * s + a], t[4 * s + b])] = true;
+            }
+        }
+        memberCount = 0;
+        hiddenMemberCount = 0;
+        for (int k = 0; k < edgeCount; k++) {
+            if (!member[k]) continue;
+            if (topo.isHidden(k)) hiddenMemberCount++;
+            else memberCount++;
+        }
+    }
+
+    /**
+     * Length of segment i–j outside the volume (m), 0 when it stays inside. Shared by the adapted
+     * filter and the boundary force reduction. No allocation.
+     */
+    public double outsideLength(Boundary boundary, double[] p, int i, int j) {
+        double ax = p[3 * i], ay = p[3 * i + 1], az = p[3 * i + 2];
+        double bx = p[3 * j], by = p[3 * j + 1], bz = p[3 * j + 2];
+        if (boundary.firstHit(ax, ay, az, bx, by, bz, hit) < 0) return 0;
+        double tExit = hit[0];
+        double tEnter = boundary.firstHit(bx, by, bz, ax, ay, az, hit) < 0 ? 0 : hit[0];
+        double len = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
+        return Math.max(0, 1 - tExit - tEnter) * len;
+    }
+
+    private void peel(Delaunay d, Boundary boundary, double minRatio) {
+        int tc = d.tetrahedronCount();
+        if (kept.length < tc) {
+            kept = new boolean[tc + tc / 4];
+            queued = new boolean[kept.length];
+            queue = new int[kept.length];
+        }
+        Arrays.fill(kept, 0, tc, true);
+        Arrays.fill(queued, 0, tc, false);
+        int[] t = d.tetrahedra();
+        int[] nb = d.neighbours();
+        double[] p = d.points();
+        int head = 0, tail = 0;
+        for (int s = 0; s < tc; s++) {
+            for (int f = 0; f < 4; f++) {
+                if (nb[4 * s + f] < 0 && !queued[s]) {
+                    queued[s] = true;
+                    queue[tail++] = s;
+                }
+            }
+        }
+        while (head < tail) {
+            int s = queue[head++];
+            if (!reject(t, p, s, boundary, minRatio)) continue;
+            kept[s] = false;
+            for (int f = 0; f < 4; f++) {
+                int o = nb[4 * s + f];
+                if (o >= 0 && kept[o] && !queued[o]) {
+                    queued[o] = true;
+                    queue[tail++] = o;
+                }
+            }
+        }
+        keptCount = 0;
+        for (int s = 0; s < tc; s++) if (kept[s]) keptCount++;
+    }
+
+    private static boolean reject(int[] t, double[] p, int s, Boundary boundary, double minRatio) {
+        int a = t[4 * s], b = t[4 * s + 1], c = t[4 * s + 2], e = t[4 * s + 3];
+        if (FrameQuality.radiusRatio(p, a, b, c, e) / 3 < minRatio) return true;
+        double cx = (p[3 * a] + p[3 * b] + p[3 * c] + p[3 * e]) / 4;
+        double cy = (p[3 * a + 1] + p[3 * b + 1] + p[3 * c + 1] + p[3 * e + 1]) / 4;
+        double cz = (p[3 * a + 2] + p[3 * b + 2] + p[3 * c + 2] + p[3 * e + 2]) / 4;
+        return !boundary.contains(cx, cy, cz);
+    }
+
+    private static double length(double[] p, int i, int j) {
+        double dx = p[3 * j] - p[3 * i], dy = p[3 * j + 1] - p[3 * i + 1], dz = p[3 * j + 2] - p[3 * i + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    /** Whether edge {@code e} leaves the volume (whatever its length). */
+    public boolean crosses(int e) { return crossing[e]; }
+
+    /** Length of edge {@code e} outside the volume (m). */
+    public double outsideLength(int e) { return outside[e]; }
+
+    /** Whether tetrahedron {@code s} of the last build is kept in the frame. */
+    public boolean kept(int s) { return kept[s]; }
+
+    /** Whether edge {@code e} belongs to a kept tetrahedron (a member, hidden or not). */
+    public boolean isMember(int e) { return member[e]; }
+
+    /** Kept tetrahedra. */
+    public int keptCount() { return keptCount; }
+
+    /** Visible members: edges of kept tetrahedra that are not hidden. */
+    public int memberCount() { return memberCount; }
+
+    /** Hidden members: edges of kept tetrahedra that leave the volume by more than allowed. */
+    public int hiddenMemberCount() { return hiddenMemberCount; }
+}

@@ -1,0 +1,97 @@
+package org.phaseframe.sim;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.phaseframe.geom.Progress;
+
+/**
+ * Freeze-thaw optimisation (thesis chapter 5): iterations of liquid → solid → liquid that move
+ * particle density towards highly strained zones.
+ *
+ * <p>After each solid, every particle's summed absolute member strain s_i becomes a relative force
+ * factor (Equation 2) {@code f_i = 2(1 − (s_i − s_min)/(s_max − s_min))}, in [0, 2]; it is averaged
+ * with the factors of its connected particles (Equation 3) {@code (f_i + Σ f_j)/(n + 1)}, and raised to
+ * the forceFactorPower. In the following liquid, each pair's force is scaled by the mean of the two
+ * factors, so strained zones repel less and grow denser. Positions are stored at the freeze and
+ * restored at the thaw (the solid deflects out of the volume). Supports may be re-selected before
+ * every freeze by a {@link SupportSelector}, as in the thesis's cantilever tests.
+ */
+public final class FreezeThaw {
+
+    /** Chooses which particles are supports before a freeze (e.g. those near a support plane). */
+    @FunctionalInterface
+    public interface SupportSelector {
+        /** Sets {@code particles.support} (and {@code fixed} for liquid-only fixing) as wanted. */
+        void select(Particles particles);
+    }
+
+    /** Per-iteration record: the solid's maximum and summed node deflection (m). */
+    public record Iteration(int iteration, double maxDeflection, double sumDeflection, long liquidSteps, long solidSteps) {}
+
+    private FreezeThaw() {}
+
+    /**
+     * Applies Equations 2 and 3 and the power to the particles' force factors, from the strains of
+     * the current solid of {@code sim}. Particles without members keep factor 1.
+     */
+    public static void updateForceFactors(Simulation sim, double forceFactorPower) {
+        if (!(forceFactorPower > 0) || !Double.isFinite(forceFactorPower)) throw new IllegalArgumentException("forceFactorPower must be positive, got " + forceFactorPower);
+        if (sim.state() != State.SOLID) throw new IllegalStateException("force factors come from a solid");
+        Particles p = sim.particles();
+        int n = p.size();
+        double[] s = sim.particleStrains();
+        int[] springs = sim.springs();
+        int sc = sim.springCount();
+        int[] degree = new int[n];
+        for (int k = 0; k < sc; k++) {
+            degree[springs[2 * k]]++;
+            degree[springs[2 * k + 1]]++;
+        }
+        double min = Double.POSITIVE_INFINITY, max = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            if (degree[i] == 0) continue;
+            min = Math.min(min, s[i]);
+            max = Math.max(max, s[i]);
+        }
+        double[] rel = new double[n];
+        for (int i = 0; i < n; i++) {
+            if (degree[i] == 0 || !(max > min)) rel[i] = 1;
+            else rel[i] = 2 * (1 - (s[i] - min) / (max - min));
+        }
+        double[] sum = rel.clone();
+        for (int k = 0; k < sc; k++) {
+            int i = springs[2 * k], j = springs[2 * k + 1];
+            sum[i] += rel[j];
+            sum[j] += rel[i];
+        }
+        for (int i = 0; i < n; i++) {
+            double avg = sum[i] / (degree[i] + 1);
+            p.forceFactor[i] = Math.pow(avg, forceFactorPower);
+        }
+    }
+
+    /**
+     * Runs {@code iterations} freeze-thaw iterations from the current liquid: each settles the liquid
+     * (at most {@code liquidSteps}), re-selects supports, freezes, settles the solid (at most
+     * {@code solidSteps}), records its deflections, updates the force factors and thaws. Ends in the
+     * solid of the last iteration. Returns one record per iteration.
+     */
+    public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
+                                      SupportSelector supports, Progress progress) {
+        List<Iteration> out = new ArrayList<>();
+        for (int it = 1; it <= iterations; it++) {
+            if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
+            long ls = sim.runUntilSettled(liquidSteps, Progress.NONE);
+            if (supports != null) supports.select(sim.particles());
+            sim.freeze();
+            long ss = sim.runUntilSettled(solidSteps, Progress.NONE);
+            out.add(new Iteration(it, sim.maxDeflection(), sim.sumDeflection(), ls, ss));
+            if (!progress.update(it, iterations)) break;
+            if (it < iterations) {
+                updateForceFactors(sim, forceFactorPower);
+                sim.thaw();
+            }
+        }
+        return out;
+    }
+}

@@ -1,0 +1,614 @@
+package org.phaseframe.sim;
+
+import java.util.Arrays;
+import org.phaseframe.boundary.Boundary;
+import org.phaseframe.delaunay.AdaptedFrame;
+import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.delaunay.DegeneratePointSetException;
+import org.phaseframe.delaunay.Topology;
+import org.phaseframe.geom.Progress;
+
+/**
+ * The particle simulation and its matter states (thesis chapter 3 and Figure 20).
+ *
+ * <ul>
+ * <li><b>Gas</b>: a Brownian force (a random vector of magnitude below 1 times the temperature) on
+ * every free particle, a damped Verlet step P2 = P1 + (1 − damping)(P1 − P0) + a·dt², and the
+ * recursive bounce off the boundary, which reflects the momentum and marks every face hit.</li>
+ * <li><b>Liquid</b>: every step the Delaunay tetrahedralisation of all particles is rebuilt; each pair
+ * within {@code influenceSteps} steps through its edges repels by the chosen force law of the
+ * distance over the spacing ℓ, the part of a connection outside the volume lengthened by the
+ * boundary force reduction; the force is scaled by the pair's mean relative force factor; a residual
+ * Brownian temperature cools; bounce as in the gas.</li>
+ * <li><b>Solid</b> (entered by {@link #freeze()}): the visible members of the adapted DT become springs
+ * of rest length equal to their length; nodes carry half their members' mass and gravity; supports
+ * (particles fixed "in liquid and solid") stay put, particles fixed "in liquid only" are released,
+ * the boundary is released (an optional ground plane stops nodes). Strains, forces and deflections
+ * are measured every step.</li>
+ * </ul>
+ * {@link #thaw()} goes back to the liquid with positions restored from the freeze; freeze-thaw
+ * iterations are driven by {@link FreezeThaw}.
+ *
+ * <p>Units: metres and seconds; gas and liquid particles have unit mass (forces are accelerations,
+ * m/s²); solid nodes have real masses (kg) and forces (N). All randomness comes from the one
+ * {@link Rng}, in particle order, so a run is reproducible bit for bit. The step methods allocate
+ * nothing once their buffers have grown to the particle count. Not thread-safe: one thread drives
+ * it (the GUI's simulation thread or a headless run).
+ */
+public final class Simulation {
+
+    private final Boundary boundary;
+    private final Particles particles;
+    private final Rng rng;
+    private final double volume;
+    private final boolean[] faceHit;
+    private GasParameters gas;
+    private LiquidParameters liquid = LiquidParameters.defaults();
+    private SolidParameters solid = SolidParameters.defaults();
+    private double allowedCrossing;
+    private double minRadiusRatio;
+    private State state = State.GAS;
+    private long steps;
+    private long stateSteps;
+    private long bounces;
+    private double lastMeanStep;
+
+    private final double[] p1 = new double[3];
+    private final double[] p2 = new double[3];
+    private final double[] kick = new double[3];
+
+    // Liquid: the DT and its edge graph, rebuilt every step; the adapted filter on demand.
+    private final Delaunay dt = new Delaunay();
+    private final Topology topo = new Topology();
+    private final AdaptedFrame frame = new AdaptedFrame();
+    private double[] xyz = new double[0];
+    private int[] nbr = new int[0];
+    private boolean topologyCurrent;
+    private boolean frameCurrent;
+    private boolean topologyValid;
+    private long dtFailures;
+
+    // Solid: the frozen springs.
+    private int springCount;
+    private int[] springs = new int[0];
+    private double[] rest = new double[0];
+    private double[] strain = new double[0];
+    private double[] mass = new double[0];
+    private double[] frozen = new double[0];
+    private double[] particleStrain = new double[0];
+    private boolean[] solidFixed = new boolean[0];
+    private double solidDt;
+
+    public Simulation(Boundary boundary, Particles particles, GasParameters gas, Rng rng, double volume) {
+        if (!(volume > 0)) throw new IllegalArgumentException("volume must be positive, got " + volume);
+        this.boundary = boundary;
+        this.particles = particles;
+        this.gas = gas;
+        this.rng = rng;
+        this.volume = volume;
+        this.faceHit = new boolean[boundary.faceCount()];
+    }
+
+    // ---------------------------------------------------------------------------------- accessors
+
+    public Particles particles() { return particles; }
+
+    public Boundary boundary() { return boundary; }
+
+    public Rng rng() { return rng; }
+
+    public State state() { return state; }
+
+    /** Enclosed volume of the boundary (m³). */
+    public double volume() { return volume; }
+
+    /**
+     * The particle spacing ℓ (m): the nearest-neighbour distance of a face-centred cubic packing of
+     * the particles in the volume, (√2·V/N)^(1/3) — the edge of its regular tetrahedra.
+     */
+    public double spacing() {
+        return Math.cbrt(Math.sqrt(2) * volume / Math.max(1, particles.size()));
+    }
+
+    public GasParameters gas() { return gas; }
+
+    public void setGas(GasParameters g) { gas = g; }
+
+    public LiquidParameters liquid() { return liquid; }
+
+    public void setLiquid(LiquidParameters l) { liquid = l; }
+
+    public SolidParameters solid() { return solid; }
+
+    public void setSolid(SolidParameters s) { solid = s; }
+
+    /** Allowable intersecting edge length (m). */
+    public double allowedCrossing() { return allowedCrossing; }
+
+    /** Minimum r/R of a frame tetrahedron, in [0, 1/3]. */
+    public double minRadiusRatio() { return minRadiusRatio; }
+
+    /** Sets the adapted-DT filter: allowable intersecting edge length (m, ≥ 0) and minimum r/R ([0, 1/3]). */
+    public void setFilter(double allowedCrossingLength, double minRatio) {
+        if (!(allowedCrossingLength >= 0) || !Double.isFinite(allowedCrossingLength)) {
+            throw new IllegalArgumentException("allowable intersecting edge length must be ≥ 0 m, got " + allowedCrossingLength);
+        }
+        if (!(minRatio >= 0 && minRatio <= 1.0 / 3)) throw new IllegalArgumentException("minimum radius ratio r/R must be in [0, 1/3], got " + minRatio);
+        allowedCrossing = allowedCrossingLength;
+        minRadiusRatio = minRatio;
+        frameCurrent = false;
+    }
+
+    /** Steps taken so far, in all states. */
+    public long steps() { return steps; }
+
+    /** Steps taken in the current state. */
+    public long stateSteps() { return stateSteps; }
+
+    /** Boundary bounces so far (each reflection counts). */
+    public long bounces() { return bounces; }
+
+    /** Liquid steps whose particles had no tetrahedralisation (fewer than four, or all coplanar). */
+    public long tetrahedralisationFailures() { return dtFailures; }
+
+    /** Faces hit at least once (the thesis's face-marking test); the simulation's own array. */
+    public boolean[] facesHit() { return faceHit; }
+
+    /** Fraction of faces hit at least once, in [0, 1]. */
+    public double facesHitFraction() {
+        int n = 0;
+        for (boolean b : faceHit) if (b) n++;
+        return faceHit.length == 0 ? 0 : (double) n / faceHit.length;
+    }
+
+    /** Mean displacement of the free particles in the last step (m). */
+    public double meanStep() { return lastMeanStep; }
+
+    /** Whether the current state has settled by its criterion (liquid: mean step; solid: largest step). */
+    public boolean settled() {
+        return switch (state) {
+            case GAS -> false;
+            case LIQUID -> stateSteps > 10 && lastMeanStep < liquid.settle() * spacing();
+            case SOLID -> stateSteps > 10 && solidSettled;
+        };
+    }
+
+    private boolean solidSettled;
+
+    // ---------------------------------------------------------------------------------- states
+
+    /** Switches between gas and liquid; the solid is entered with {@link #freeze()} and left with {@link #thaw()}. */
+    public void setState(State s) {
+        if (s == state) return;
+        if (s == State.SOLID) {
+            freeze();
+            return;
+        }
+        if (state == State.SOLID) thaw();
+        state = s;
+        stateSteps = 0;
+        liquidTemperature = liquid.temperature();
+    }
+
+    private double liquidTemperature;
+
+    /** One step of the current state. */
+    public void step() {
+        switch (state) {
+            case GAS -> gasStep();
+            case LIQUID -> liquidStep();
+            case SOLID -> solidStep();
+        }
+        steps++;
+        stateSteps++;
+    }
+
+    /** Runs {@code count} steps, reporting progress; returns the steps run (fewer if cancelled). */
+    public long run(long count, Progress progress) {
+        long every = Math.max(1, Math.min(1000, count / 100));
+        for (long s = 0; s < count; s++) {
+            step();
+            if ((s + 1) % every == 0 && !progress.update(s + 1, count)) return s + 1;
+        }
+        return count;
+    }
+
+    /**
+     * Runs the current state until it settles or {@code maxSteps} have run; returns the steps run.
+     */
+    public long runUntilSettled(long maxSteps, Progress progress) {
+        long every = Math.max(1, Math.min(1000, maxSteps / 100));
+        for (long s = 0; s < maxSteps; s++) {
+            step();
+            if (settled()) return s + 1;
+            if ((s + 1) % every == 0 && !progress.update(s + 1, maxSteps)) return s + 1;
+        }
+        return maxSteps;
+    }
+
+    // ---------------------------------------------------------------------------------- gas
+
+    private void gasStep() {
+        clearForces();
+        brownian(gas.temperature());
+        integrate(1 - gas.damping(), gas.timeStep());
+    }
+
+    private void clearForces() {
+        Particles p = particles;
+        int n = p.size();
+        Arrays.fill(p.fx, 0, n, 0);
+        Arrays.fill(p.fy, 0, n, 0);
+        Arrays.fill(p.fz, 0, n, 0);
+    }
+
+    private void brownian(double t) {
+        if (t <= 0) return;
+        Particles p = particles;
+        for (int i = 0, n = p.size(); i < n; i++) {
+            if (p.fixed[i]) continue;
+            rng.inUnitBall(kick);
+            p.fx[i] += kick[0] * t;
+            p.fy[i] += kick[1] * t;
+            p.fz[i] += kick[2] * t;
+        }
+    }
+
+    /** Verlet with bounce for the free particles; forces are accelerations (unit mass). */
+    private void integrate(double keep, double timeStep) {
+        Particles p = particles;
+        double dt2 = timeStep * timeStep;
+        double moved = 0;
+        int free = 0;
+        for (int i = 0, n = p.size(); i < n; i++) {
+            if (p.fixed[i]) continue;
+            double x = p.x[i], y = p.y[i], z = p.z[i];
+            p1[0] = x;
+            p1[1] = y;
+            p1[2] = z;
+            p2[0] = x + keep * (x - p.px[i]) + p.fx[i] * dt2;
+            p2[1] = y + keep * (y - p.py[i]) + p.fy[i] * dt2;
+            p2[2] = z + keep * (z - p.pz[i]) + p.fz[i] * dt2;
+            bounces += boundary.bounce(p1, p2, faceHit);
+            p.px[i] = p1[0];
+            p.py[i] = p1[1];
+            p.pz[i] = p1[2];
+            p.x[i] = p2[0];
+            p.y[i] = p2[1];
+            p.z[i] = p2[2];
+            double dx = p2[0] - x, dy = p2[1] - y, dz = p2[2] - z;
+            moved += Math.sqrt(dx * dx + dy * dy + dz * dz);
+            free++;
+        }
+        lastMeanStep = free == 0 ? 0 : moved / free;
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
+
+    // ---------------------------------------------------------------------------------- liquid
+
+    /**
+     * Rebuilds the Delaunay tetrahedralisation and edge graph of the current positions, if they moved.
+     * Returns false when the particles have none (fewer than four, or all coplanar).
+     */
+    public boolean updateTopology() {
+        if (topologyCurrent) return topologyValid;
+        int n = particles.size();
+        xyz = particles.copyPositions(xyz);
+        topologyCurrent = true;
+        frameCurrent = false;
+        try {
+            dt.build(xyz, n);
+            topo.build(dt);
+            topologyValid = true;
+        } catch (DegeneratePointSetException e) {
+            topologyValid = false;
+        }
+        return topologyValid;
+    }
+
+    /** Rebuilds the adapted frame (hidden edges, peeled tetrahedra) of the current positions. */
+    public boolean updateFrame() {
+        if (!updateTopology()) return false;
+        if (!frameCurrent) {
+            frame.build(dt, topo, boundary, allowedCrossing, minRadiusRatio);
+            frameCurrent = true;
+        }
+        return true;
+    }
+
+    /** The current Delaunay tetrahedralisation (valid after {@link #updateTopology()} returned true). */
+    public Delaunay delaunay() { return dt; }
+
+    /** The current edge graph (valid after {@link #updateTopology()} returned true). */
+    public Topology topology() { return topo; }
+
+    /** The current adapted frame (valid after {@link #updateFrame()} returned true). */
+    public AdaptedFrame frame() { return frame; }
+
+    private void liquidStep() {
+        clearForces();
+        if (updateTopology()) {
+            repulsion();
+        } else {
+            dtFailures++;
+        }
+        brownian(liquidTemperature);
+        liquidTemperature *= liquid.cooling();
+        integrate(1 - liquid.damping(), gas.timeStep());
+    }
+
+    private void repulsion() {
+        Particles p = particles;
+        int n = p.size();
+        if (nbr.length < n) nbr = new int[n];
+        double ell = spacing();
+        double inv = 1 / ell;
+        double dt0 = gas.timeStep();
+        double scale = liquid.forceFactor() * ell / (dt0 * dt0);
+        double cutoff = liquid.cutoff();
+        double extra = liquid.boundaryReduction() - 1;
+        int k = liquid.influenceSteps();
+        var law = liquid.forceLaw();
+        double[] ff = p.forceFactor;
+        for (int i = 0; i < n; i++) {
+            int m = topo.neighbourhood(i, k, false, nbr);
+            double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+            for (int q = 0; q < m; q++) {
+                int j = nbr[q];
+                if (j <= i) continue;
+                double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+                double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                if (d == 0) continue;
+                double eff = d;
+                if (extra > 0) eff += extra * frame.outsideLength(boundary, xyz, i, j);
+                double a = scale * law.magnitude(eff * inv, cutoff) * 0.5 * (ff[i] + ff[j]);
+                if (a == 0) continue;
+                double s = a / d;
+                p.fx[i] += s * dx;
+                p.fy[i] += s * dy;
+                p.fz[i] += s * dz;
+                p.fx[j] -= s * dx;
+                p.fy[j] -= s * dy;
+                p.fz[j] -= s * dz;
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------------------------- solid
+
+    /**
+     * Freezes the liquid into the solid: the visible members of the adapted frame become springs of
+     * their current length; positions are stored for {@link #thaw()}. Throws IllegalStateException
+     * when the particles have no tetrahedralisation.
+     */
+    public void freeze() {
+        if (state == State.SOLID) return;
+        if (!updateFrame()) throw new IllegalStateException("cannot freeze: the particles have no tetrahedralisation (fewer than four, or all coplanar)");
+        Particles p = particles;
+        int n = p.size();
+        int[] e = topo.edges();
+        int ec = topo.edgeCount();
+        if (springs.length < 2 * ec) {
+            springs = new int[2 * ec];
+            rest = new double[ec];
+            strain = new double[ec];
+        }
+        springCount = 0;
+        for (int k = 0; k < ec; k++) {
+            if (!frame.isMember(k) || topo.isHidden(k)) continue;
+            int i = e[2 * k], j = e[2 * k + 1];
+            springs[2 * springCount] = i;
+            springs[2 * springCount + 1] = j;
+            rest[springCount] = dist(i, j);
+            springCount++;
+        }
+        if (mass.length < n) {
+            mass = new double[n];
+            particleStrain = new double[n];
+            solidFixed = new boolean[n];
+        }
+        if (frozen.length < 3 * n) frozen = new double[3 * n];
+        Arrays.fill(mass, 0, n, 0);
+        double w = solid.weightPerLength();
+        for (int s = 0; s < springCount; s++) {
+            double half = 0.5 * rest[s] * w;
+            mass[springs[2 * s]] += half;
+            mass[springs[2 * s + 1]] += half;
+        }
+        double stiffest = 0;
+        double[] kSum = new double[n];
+        for (int s = 0; s < springCount; s++) {
+            double kk = solid.axialStiffness() / rest[s];
+            kSum[springs[2 * s]] += kk;
+            kSum[springs[2 * s + 1]] += kk;
+        }
+        for (int i = 0; i < n; i++) {
+            frozen[3 * i] = p.x[i];
+            frozen[3 * i + 1] = p.y[i];
+            frozen[3 * i + 2] = p.z[i];
+            p.px[i] = p.x[i];
+            p.py[i] = p.y[i];
+            p.pz[i] = p.z[i];
+            solidFixed[i] = p.support[i] || mass[i] == 0;
+            if (!solidFixed[i]) stiffest = Math.max(stiffest, 4 * kSum[i] / mass[i]);
+        }
+        // Explicit integration is stable for dt < 2/ω_max; ω_max² ≤ max 4Σ(EA/L)/m (Gershgorin).
+        solidDt = stiffest > 0 ? 0.9 * 2 / Math.sqrt(stiffest) : gas.timeStep();
+        Arrays.fill(strain, 0, springCount, 0);
+        Arrays.fill(particleStrain, 0, n, 0);
+        maxDeflection = 0;
+        solidSettled = false;
+        state = State.SOLID;
+        stateSteps = 0;
+    }
+
+    private double maxDeflection;
+
+    private void solidStep() {
+        Particles p = particles;
+        int n = p.size();
+        clearForces();
+        double ea = solid.axialStiffness();
+        for (int s = 0; s < springCount; s++) {
+            int i = springs[2 * s], j = springs[2 * s + 1];
+            double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+            double len = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double eps = (len - rest[s]) / rest[s];
+            strain[s] = eps;
+            double f = ea * eps / len; // tension pulls i towards j
+            p.fx[i] += f * dx;
+            p.fy[i] += f * dy;
+            p.fz[i] += f * dz;
+            p.fx[j] -= f * dx;
+            p.fy[j] -= f * dy;
+            p.fz[j] -= f * dz;
+        }
+        double g = solid.gravity();
+        double keep = 1 - solid.damping();
+        double dt2 = solidDt * solidDt;
+        double ground = solid.groundPlane();
+        double largestStep = 0;
+        double largestDeflection = 0;
+        for (int i = 0; i < n; i++) {
+            if (solidFixed[i]) continue;
+            double m = mass[i];
+            double x = p.x[i], y = p.y[i], z = p.z[i];
+            double nx = x + keep * (x - p.px[i]) + p.fx[i] / m * dt2;
+            double ny = y + keep * (y - p.py[i]) + p.fy[i] / m * dt2;
+            double nz = z + keep * (z - p.pz[i]) + (p.fz[i] / m - g) * dt2;
+            if (!Double.isNaN(ground) && nz < ground) nz = ground;
+            p.px[i] = x;
+            p.py[i] = y;
+            p.pz[i] = z;
+            p.x[i] = nx;
+            p.y[i] = ny;
+            p.z[i] = nz;
+            double sx = nx - x, sy = ny - y, sz = nz - z;
+            largestStep = Math.max(largestStep, Math.sqrt(sx * sx + sy * sy + sz * sz));
+            double ux = nx - frozen[3 * i], uy = ny - frozen[3 * i + 1], uz = nz - frozen[3 * i + 2];
+            largestDeflection = Math.max(largestDeflection, Math.sqrt(ux * ux + uy * uy + uz * uz));
+        }
+        maxDeflection = largestDeflection;
+        solidSettled = largestDeflection > 0 ? largestStep < solid.settle() * largestDeflection : stateSteps > 10;
+        Arrays.fill(particleStrain, 0, n, 0);
+        for (int s = 0; s < springCount; s++) {
+            double a = Math.abs(strain[s]);
+            particleStrain[springs[2 * s]] += a;
+            particleStrain[springs[2 * s + 1]] += a;
+        }
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
+
+    /** Time step of the solid's dynamic relaxation (s), set at freezing from the stiffest node. */
+    public double solidTimeStep() { return solidDt; }
+
+    /** Springs (members) of the solid: pairs of particle indices; valid in the solid state. */
+    public int springCount() { return springCount; }
+
+    public int[] springs() { return springs; }
+
+    /** Strain of each spring (positive in tension). */
+    public double[] springStrains() { return strain; }
+
+    /** Axial force of spring {@code s} (N, positive in tension). */
+    public double springForce(int s) { return solid.axialStiffness() * strain[s]; }
+
+    /** Rest length of each spring (m). */
+    public double[] restLengths() { return rest; }
+
+    /** Summed absolute strain of the members at each particle (thesis particleStrain). */
+    public double[] particleStrains() { return particleStrain; }
+
+    /** Node masses (kg) of the solid. */
+    public double[] nodeMasses() { return mass; }
+
+    /** Largest node deflection from the frozen position (m), in the solid state. */
+    public double maxDeflection() { return maxDeflection; }
+
+    /** Sum of node deflections from the frozen positions (m). */
+    public double sumDeflection() {
+        Particles p = particles;
+        double sum = 0;
+        for (int i = 0; i < p.size(); i++) {
+            double ux = p.x[i] - frozen[3 * i], uy = p.y[i] - frozen[3 * i + 1], uz = p.z[i] - frozen[3 * i + 2];
+            sum += Math.sqrt(ux * ux + uy * uy + uz * uz);
+        }
+        return sum;
+    }
+
+    /** Deflection of particle {@code i} from its frozen position (m), in the solid state. */
+    public double deflection(int i) {
+        Particles p = particles;
+        double ux = p.x[i] - frozen[3 * i], uy = p.y[i] - frozen[3 * i + 1], uz = p.z[i] - frozen[3 * i + 2];
+        return Math.sqrt(ux * ux + uy * uy + uz * uz);
+    }
+
+    /** Thaws the solid back into the liquid: positions restored from the freeze, velocities zero. */
+    public void thaw() {
+        if (state != State.SOLID) return;
+        Particles p = particles;
+        for (int i = 0; i < p.size(); i++) {
+            p.x[i] = p.px[i] = frozen[3 * i];
+            p.y[i] = p.py[i] = frozen[3 * i + 1];
+            p.z[i] = p.pz[i] = frozen[3 * i + 2];
+        }
+        state = State.LIQUID;
+        stateSteps = 0;
+        liquidTemperature = liquid.temperature();
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
+
+    /** Frozen position of particle {@code i} (valid after a freeze), into {@code out}. */
+    public void frozenPosition(int i, double[] out) {
+        out[0] = frozen[3 * i];
+        out[1] = frozen[3 * i + 1];
+        out[2] = frozen[3 * i + 2];
+    }
+
+    private double dist(int i, int j) {
+        Particles p = particles;
+        double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    // ---------------------------------------------------------------------------------- particle management
+
+    /** Deletes particle {@code i} (the last particle takes its index). */
+    public void delete(int i) {
+        if (state == State.SOLID) throw new IllegalStateException("particles cannot be deleted in the solid state");
+        particles.remove(i);
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
+
+    /** Deletes {@code count} free particles chosen at random (never fixed ones); returns how many were deleted. */
+    public int deleteRandom(int count) {
+        if (state == State.SOLID) throw new IllegalStateException("particles cannot be deleted in the solid state");
+        int deleted = 0;
+        while (deleted < count) {
+            int free = particles.size() - particles.fixedCount();
+            if (free == 0) break;
+            int pick = rng.nextInt(free);
+            for (int i = 0; i < particles.size(); i++) {
+                if (particles.fixed[i]) continue;
+                if (pick-- == 0) {
+                    particles.remove(i);
+                    break;
+                }
+            }
+            deleted++;
+        }
+        topologyCurrent = false;
+        frameCurrent = false;
+        return deleted;
+    }
+
+    /** Tells the simulation that particles were added or changed from outside (emitter, fixed particles). */
+    public void particlesChanged() {
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
+}

@@ -1,0 +1,131 @@
+package org.phaseframe.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.phaseframe.io.Json;
+import org.phaseframe.io.ObjWriter;
+import org.phaseframe.mesh.Primitives;
+
+class FillCommandTest {
+
+    record Run(int code, String out, String err) {
+        List<String> errLines() { return err.isEmpty() ? List.of() : List.of(err.split("\n")); }
+    }
+
+    static Run run(String... args) {
+        ByteArrayOutputStream o = new ByteArrayOutputStream(), e = new ByteArrayOutputStream();
+        int code = Main.run(args, new PrintStream(o, true, StandardCharsets.UTF_8), new PrintStream(e, true, StandardCharsets.UTF_8));
+        return new Run(code, o.toString(StandardCharsets.UTF_8), e.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void fillWritesReportAndParticles(@TempDir Path dir) throws Exception {
+        Path out = dir.resolve("out");
+        Run r = run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000", "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        JsonNode rep = Json.mapper().readTree(out.resolve("report.json").toFile());
+        assertEquals(300, rep.get("particles").asInt());
+        assertEquals(0, rep.get("escaped").asInt());
+        assertEquals(4, rep.get("seed").asLong());
+        assertEquals(0, rep.get("fixed").asInt());
+        assertEquals(44, rep.at("/volume/faces").asInt());
+        assertEquals(1, rep.at("/volume/shells").asInt());
+        assertTrue(rep.at("/volume/watertight").asBoolean());
+        assertEquals(2.02, rep.at("/volume/volume").asDouble(), 1e-12);
+        double hit = rep.get("facesHitFraction").asDouble();
+        assertTrue(hit > 0.5 && hit <= 1, "faces hit " + hit);
+        assertTrue(rep.at("/timings/totalSeconds").asDouble() > 0);
+        List<String> csv = Files.readAllLines(out.resolve("particles.csv"));
+        assertEquals("x,y,z,fixed", csv.get(0));
+        assertEquals(301, csv.size());
+        String[] cells = csv.get(1).split(",");
+        assertEquals(4, cells.length);
+        assertEquals("0", cells[3]);
+        // Same seed, same run: identical particles.
+        Path out2 = dir.resolve("out2");
+        assertEquals(0, run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000", "--out", out2.toString()).code());
+        assertEquals(Files.readString(out.resolve("particles.csv")), Files.readString(out2.resolve("particles.csv")));
+    }
+
+    @Test
+    void meshWithAHoleIsOneLineAndWritesNothing(@TempDir Path dir) throws Exception {
+        String text = ObjWriter.toText(Primitives.cube(1));
+        int last = text.lastIndexOf("f ");
+        Path holed = dir.resolve("holed.obj");
+        Files.writeString(holed, text.substring(0, last));
+        Path out = dir.resolve("o");
+        Run r = run("fill", holed.toString(), "--particles", "10", "--out", out.toString());
+        assertEquals(2, r.code());
+        assertEquals(1, r.errLines().size(), r.err());
+        assertTrue(r.err().contains("not closed: 3 open edges"), r.err());
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void garbageIsOneLine(@TempDir Path dir) throws Exception {
+        Path junk = dir.resolve("junk.obj");
+        byte[] b = new byte[2000];
+        new java.util.Random(3).nextBytes(b);
+        Files.write(junk, b);
+        Run r = run("fill", junk.toString(), "--particles", "10", "--out", dir.resolve("o").toString());
+        assertEquals(2, r.code());
+        assertEquals(1, r.errLines().size(), r.err());
+        assertFalse(r.err().contains("Exception"), r.err());
+        Files.writeString(junk, "this is\nnot a mesh at all\n");
+        Run t = run("fill", junk.toString(), "--particles", "10", "--out", dir.resolve("o").toString());
+        assertEquals(2, t.code());
+        assertEquals(1, t.errLines().size(), t.err());
+        assertFalse(Files.exists(dir.resolve("o")));
+    }
+
+    @Test
+    void badArgumentsExitTwo(@TempDir Path dir) {
+        String o = dir.resolve("o").toString();
+        assertEquals(2, run("fill", "resources/meshes/cube.obj", "--out", o).code(), "missing --particles");
+        assertEquals(2, run("fill", "resources/meshes/cube.obj", "--particles", "ten", "--out", o).code());
+        assertEquals(2, run("fill", "resources/meshes/cube.obj", "--particles", "10", "--out", o, "--bogus", "1").code());
+        assertEquals(2, run("fill", "resources/meshes/cube.obj", "--particles", "10", "--temperature", "NaN", "--out", o).code());
+        assertEquals(2, run("fill", "missing.obj", "--particles", "10", "--out", o).code());
+        Run far = run("fill", "resources/meshes/cube.obj", "--particles", "10", "--emitter", "50,50,50,1", "--out", o);
+        assertEquals(2, far.code());
+        assertTrue(far.err().contains("does not overlap the volume"), far.err());
+        assertEquals(2, run("nonsense").code());
+        assertFalse(Files.exists(dir.resolve("o")));
+        Run help = run();
+        assertEquals(0, help.code());
+        assertTrue(help.out().contains("phaseframe fill"));
+    }
+
+    @Test
+    void inwardVolumeIsRepairedOnRequest(@TempDir Path dir) throws Exception {
+        String text = ObjWriter.toText(Primitives.cube(1));
+        StringBuilder flipped = new StringBuilder();
+        for (String l : text.split("\n")) {
+            if (l.startsWith("f ")) {
+                String[] f = l.split(" ");
+                flipped.append("f ").append(f[1]).append(' ').append(f[3]).append(' ').append(f[2]).append('\n');
+            } else {
+                flipped.append(l).append('\n');
+            }
+        }
+        Path inward = dir.resolve("inward.obj");
+        Files.writeString(inward, flipped);
+        Run bad = run("fill", inward.toString(), "--particles", "10", "--gas-steps", "10", "--out", dir.resolve("a").toString());
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().contains("faces inward"), bad.err());
+        Run ok = run("fill", inward.toString(), "--particles", "10", "--gas-steps", "10", "--repair", "--out", dir.resolve("b").toString());
+        assertEquals(0, ok.code(), ok.err());
+        assertTrue(ok.err().contains("repair: "), ok.err());
+    }
+}
