@@ -172,4 +172,32 @@ public final class AdaptedFrame {
 
     /** Hidden members: edges of kept tetrahedra that leave the volume by more than allowed. */
     public int hiddenMemberCount() { return hiddenMemberCount; }
+
+    /**
+     * The kept tetrahedra of the last build, 4 point indices each, copied into a new array of
+     * {@code 4·keptCount()} entries.
+     */
+    public int[] keptTetrahedra(Delaunay d) {
+        int[] t = d.tetrahedra();
+        int[] out = new int[4 * keptCount];
+        int at = 0;
+        for (int s = 0; s < d.tetrahedronCount(); s++) {
+            if (!kept[s]) continue;
+            System.arraycopy(t, 4 * s, out, at, 4);
+            at += 4;
+        }
+        return out;
+    }
+
+    /**
+     * The frame's own edge graph: the edges of the kept tetrahedra, with the hidden flags of
+     * {@code topo}. Built anew (for reports and exports, not for the liquid's hot loop).
+     */
+    public Topology frameTopology(Delaunay d, Topology topo) {
+        Topology f = new Topology();
+        f.build(keptTetrahedra(d), keptCount, d.pointCount());
+        int[] e = f.edges();
+        for (int k = 0; k < f.edgeCount(); k++) f.setHidden(k, topo.isHidden(topo.edgeIndex(e[2 * k], e[2 * k + 1])));
+        return f;
+    }
 }

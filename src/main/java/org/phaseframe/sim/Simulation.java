@@ -67,6 +67,16 @@ public final class Simulation {
     private boolean frameCurrent;
     private boolean topologyValid;
     private long dtFailures;
+    // Lower bounds of each particle's distance to the surface (m), for skipping crossing tests:
+    // a connection i–j can leave the volume only if dist_i + dist_j ≤ |ij|.
+    private double[] surfaceDistance = new double[0];
+    private double[] slack = new double[0];
+    private int surfaceAge = Integer.MAX_VALUE;
+    private final double[] closest = new double[3];
+    private long crossingTests;
+
+    /** Steps between exact surface-distance refreshes; in between the bound shrinks by each particle's travel. */
+    static final int SURFACE_DISTANCE_REFRESH = 10;
 
     // Solid: the frozen springs.
     private int springCount;
@@ -277,7 +287,9 @@ public final class Simulation {
             p.y[i] = p2[1];
             p.z[i] = p2[2];
             double dx = p2[0] - x, dy = p2[1] - y, dz = p2[2] - z;
-            moved += Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double step = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            moved += step;
+            if (i < slack.length) slack[i] += step;
             free++;
         }
         lastMeanStep = free == 0 ? 0 : moved / free;
@@ -351,6 +363,8 @@ public final class Simulation {
         int k = liquid.influenceSteps();
         var law = liquid.forceLaw();
         double[] ff = p.forceFactor;
+        if (extra > 0) refreshSurfaceDistances();
+        double[] sd = surfaceDistance, sl = slack;
         for (int i = 0; i < n; i++) {
             int m = topo.neighbourhood(i, k, false, nbr);
             double xi = p.x[i], yi = p.y[i], zi = p.z[i];
@@ -361,7 +375,10 @@ public final class Simulation {
                 double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
                 if (d == 0) continue;
                 double eff = d;
-                if (extra > 0) eff += extra * frame.outsideLength(boundary, xyz, i, j);
+                if (extra > 0 && (sd[i] - sl[i]) + (sd[j] - sl[j]) <= d) {
+                    crossingTests++;
+                    eff += extra * frame.outsideLength(boundary, xyz, i, j);
+                }
                 double a = scale * law.magnitude(eff * inv, cutoff) * 0.5 * (ff[i] + ff[j]);
                 if (a == 0) continue;
                 double s = a / d;
@@ -374,6 +391,28 @@ public final class Simulation {
             }
         }
     }
+
+    private void refreshSurfaceDistances() {
+        Particles p = particles;
+        int n = p.size();
+        if (surfaceDistance.length < n || surfaceAge >= SURFACE_DISTANCE_REFRESH) {
+            if (surfaceDistance.length < n) {
+                surfaceDistance = new double[n + n / 4];
+                slack = new double[surfaceDistance.length];
+            }
+            for (int i = 0; i < n; i++) {
+                boundary.closestPoint(p.x[i], p.y[i], p.z[i], closest);
+                double dx = closest[0] - p.x[i], dy = closest[1] - p.y[i], dz = closest[2] - p.z[i];
+                surfaceDistance[i] = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                slack[i] = 0;
+            }
+            surfaceAge = 0;
+        }
+        surfaceAge++;
+    }
+
+    /** Segment tests made for the boundary force reduction so far (the rest were ruled out by distance). */
+    public long crossingTests() { return crossingTests; }
 
     // ---------------------------------------------------------------------------------- solid
 
@@ -580,6 +619,7 @@ public final class Simulation {
     public void delete(int i) {
         if (state == State.SOLID) throw new IllegalStateException("particles cannot be deleted in the solid state");
         particles.remove(i);
+        surfaceAge = Integer.MAX_VALUE;
         topologyCurrent = false;
         frameCurrent = false;
     }
@@ -601,6 +641,7 @@ public final class Simulation {
             }
             deleted++;
         }
+        surfaceAge = Integer.MAX_VALUE;
         topologyCurrent = false;
         frameCurrent = false;
         return deleted;
@@ -608,6 +649,7 @@ public final class Simulation {
 
     /** Tells the simulation that particles were added or changed from outside (emitter, fixed particles). */
     public void particlesChanged() {
+        surfaceAge = Integer.MAX_VALUE;
         topologyCurrent = false;
         frameCurrent = false;
     }
