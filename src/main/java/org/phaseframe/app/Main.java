@@ -33,6 +33,7 @@ public final class Main {
         }
         List<String> rest = Arrays.asList(argv).subList(1, argv.length);
         Command command = switch (argv[0]) {
+            case "analyse" -> new AnalyseCommand();
             default -> null;
         };
         if (command == null) {
@@ -63,6 +64,10 @@ public final class Main {
                                  [--temperature T] [--emitter x,y,z,size] [--repair]
                       Emit N particles, run G Brownian gas steps inside the volume, write
                       DIR/report.json and DIR/particles.csv.
+                  phaseframe analyse STRUCTURE.json --out DIR [--catalogue FILE] [--threads N]
+                      Linear static analysis of a structure file (frame.json): load cases,
+                      combinations, EN 1993-1-1 member checks; writes DIR/results.json.
+                      Unstable frames (mechanisms) are reported by node and exit 2.
                   phaseframe help
                       This list.
 

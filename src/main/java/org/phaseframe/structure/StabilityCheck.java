@@ -1,0 +1,88 @@
+package org.phaseframe.structure;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Node-by-node stability test run before factorisation: every node that is not fixed on all three
+ * axes must be held in three independent directions by its visible members together with its
+ * supported axes. Finds, by node id, nodes joined to no member, nodes joined only through hidden
+ * members, and nodes whose members (and supports) lie in a plane or on a line. Global mechanisms
+ * that no single node shows (a cube of six bars) are found by the pivot test of {@link
+ * SparseCholesky}. Stateless; O(nodes + members).
+ */
+public final class StabilityCheck {
+
+    private StabilityCheck() {}
+
+    /** @throws UnstableFrameException listing the nodes found, one reason per kind */
+    public static void check(Frame frame) throws UnstableFrameException {
+        int n = frame.nodeCount();
+        double[] mm = new double[9 * n];
+        int[] visible = new int[n], hiddenOnly = new int[n];
+        for (int e = 0; e < frame.memberCount(); e++) {
+            int a = frame.start(e), b = frame.end(e);
+            if (frame.hidden(e)) {
+                hiddenOnly[a]++;
+                hiddenOnly[b]++;
+                continue;
+            }
+            visible[a]++;
+            visible[b]++;
+            double l = frame.length(e);
+            double[] d = new double[3];
+            for (int q = 0; q < 3; q++) d[q] = (frame.coordinate(b, q) - frame.coordinate(a, q)) / l;
+            for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++) {
+                mm[9 * a + 3 * r + c] += d[r] * d[c];
+                mm[9 * b + 3 * r + c] += d[r] * d[c];
+            }
+        }
+        List<Integer> loose = new ArrayList<>(), hiddenNodes = new ArrayList<>(), flat = new ArrayList<>();
+        double tol = frame.tolerances().coplanarRelative();
+        for (int i = 0; i < n; i++) {
+            int fixed = 0;
+            for (int a = 0; a < 3; a++) if (frame.supported(i, a)) {
+                fixed++;
+                mm[9 * i + 4 * a] += 1.0;
+            }
+            if (fixed == 3) continue;
+            if (visible[i] == 0) {
+                if (hiddenOnly[i] > 0) hiddenNodes.add(frame.nodeId(i)); else loose.add(frame.nodeId(i));
+                continue;
+            }
+            int o = 9 * i;
+            double det = mm[o] * (mm[o + 4] * mm[o + 8] - mm[o + 5] * mm[o + 7])
+                    - mm[o + 1] * (mm[o + 3] * mm[o + 8] - mm[o + 5] * mm[o + 6])
+                    + mm[o + 2] * (mm[o + 3] * mm[o + 7] - mm[o + 4] * mm[o + 6]);
+            double tr3 = (mm[o] + mm[o + 4] + mm[o + 8]) / 3;
+            if (!(det > tol * tr3 * tr3 * tr3)) flat.add(frame.nodeId(i));
+        }
+        List<String> reasons = new ArrayList<>();
+        List<Integer> all = new ArrayList<>();
+        if (!loose.isEmpty()) {
+            reasons.add(UnstableFrameException.nodeList(ids(loose), 20) + ": not joined to any member and not fully supported");
+            all.addAll(loose);
+        }
+        if (!hiddenNodes.isEmpty()) {
+            reasons.add(UnstableFrameException.nodeList(ids(hiddenNodes), 20) + ": joined only through hidden members");
+            all.addAll(hiddenNodes);
+        }
+        if (!flat.isEmpty()) {
+            reasons.add(UnstableFrameException.nodeList(ids(flat), 20)
+                    + ": fewer than three non-coplanar members (with supports), free to move out of their plane");
+            all.addAll(flat);
+        }
+        if (!reasons.isEmpty()) {
+            int[] sorted = ids(all);
+            java.util.Arrays.sort(sorted);
+            throw new UnstableFrameException(sorted, reasons);
+        }
+    }
+
+    private static int[] ids(List<Integer> l) {
+        int[] a = new int[l.size()];
+        for (int i = 0; i < a.length; i++) a[i] = l.get(i);
+        java.util.Arrays.sort(a);
+        return a;
+    }
+}
