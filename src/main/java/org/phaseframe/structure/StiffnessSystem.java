@@ -309,6 +309,24 @@ public final class StiffnessSystem {
         }
     }
 
+    /** Member elongations {@code c · (u_end − u_start)} (length unit); 0 for hidden members. */
+    public void elongations(double[] u, double[] dest) {
+        int[] ends = frame.endsArray();
+        double[] xyz = frame.xyzArray();
+        double[] len = frame.lengthArray();
+        boolean[] hidden = frame.hiddenArray();
+        for (int e = 0; e < m; e++) {
+            if (hidden[e]) {
+                dest[e] = 0;
+                continue;
+            }
+            int a = ends[2 * e], b = ends[2 * e + 1];
+            double ext = 0;
+            for (int q = 0; q < 3; q++) ext += (xyz[3 * b + q] - xyz[3 * a + q]) / len[e] * (u[3 * b + q] - u[3 * a + q]);
+            dest[e] = ext;
+        }
+    }
+
     /**
      * Reactions on the supported axes, {@code R = −(f + Σ member end forces)}, so that loads and
      * reactions balance; 0 on free axes.
