@@ -1,7 +1,6 @@
 package org.phaseframe.structure;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -333,10 +332,4 @@ public final class Frame {
     boolean[] hiddenArray() { return hidden; }
 
     double[] lengthArray() { return length; }
-
-    static int[] sortedCopy(int[] a) {
-        int[] c = a.clone();
-        Arrays.sort(c);
-        return c;
-    }
 }

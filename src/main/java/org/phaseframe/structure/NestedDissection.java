@@ -14,8 +14,9 @@ import java.util.Arrays;
  * lattices this gives fill O(n^{4/3}) and work O(n²) in the Cholesky factor, against O(n^{5/3})
  * fill for a banded ordering.
  *
- * <p>Stateless; {@link #order} is O(n log² n) time and O(n + edges) memory, does not allocate per
- * vertex, and is deterministic (ties broken by vertex index).
+ * <p>Stateless; {@link #order} is O(n log² n) time and O(n + edges) memory (scratch arrays per
+ * level of the recursion, never per vertex), and is deterministic (ties broken by vertex index).
+ * Recursion depth is bounded (60 levels; deeper parts are numbered as they are).
  */
 public final class NestedDissection {
 
@@ -39,9 +40,8 @@ public final class NestedDissection {
         for (int i = 0; i < n; i++) verts[i] = i;
         int[] out = new int[n];
         int[] side = new int[n];          // per vertex: label of its current part side
-        double[] key = new double[n];
         int[] tmp = new int[n];
-        State s = new State(xyz, adjPtr, adj, verts, out, side, key, tmp);
+        State s = new State(xyz, adjPtr, adj, verts, out, side, tmp);
         s.dissect(0, n, 0);
         if (s.written != n) throw new IllegalStateException("nested dissection numbered " + s.written + " of " + n + " vertices");
         return out;
@@ -50,13 +50,12 @@ public final class NestedDissection {
     private static final class State {
         final double[] xyz;
         final int[] adjPtr, adj, verts, out, side, tmp;
-        final double[] key;
         int written;
         int label = 1;
 
-        State(double[] xyz, int[] adjPtr, int[] adj, int[] verts, int[] out, int[] side, double[] key, int[] tmp) {
+        State(double[] xyz, int[] adjPtr, int[] adj, int[] verts, int[] out, int[] side, int[] tmp) {
             this.xyz = xyz; this.adjPtr = adjPtr; this.adj = adj; this.verts = verts; this.out = out;
-            this.side = side; this.key = key; this.tmp = tmp;
+            this.side = side; this.tmp = tmp;
         }
 
         /** Orders verts[lo, hi) and appends them to out; depth bounds the recursion. */

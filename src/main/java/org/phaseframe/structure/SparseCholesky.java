@@ -39,6 +39,19 @@ public final class SparseCholesky {
 
     private static final int PANEL = 32;
 
+    /** Whether {@link Math#fma} is a hardware instruction in this JVM (HotSpot's UseFMA flag). */
+    private static final boolean HARDWARE_FMA = hardwareFma();
+
+    private static boolean hardwareFma() {
+        try {
+            com.sun.management.HotSpotDiagnosticMXBean bean =
+                    java.lang.management.ManagementFactory.getPlatformMXBean(com.sun.management.HotSpotDiagnosticMXBean.class);
+            return bean != null && "true".equals(bean.getVMOption("UseFMA").getValue());
+        } catch (RuntimeException | LinkageError e) {
+            return false;
+        }
+    }
+
     private final int nDof;
     private final int[] perm;        // perm[newDof] = oldDof
     private final int[] iperm;       // iperm[oldDof] = newDof
@@ -664,7 +677,7 @@ public final class SparseCholesky {
     }
 
     /** acc[4i + j] = Σ_k x[a + i·ld + k] · x[b + j·ld + k], k < len, for a 4 × 4 block. */
-    private static void dot44(double[] x, int a, int b, int ld, int len, double[] acc) {
+    private static void dot44Plain(double[] x, int a, int b, int ld, int len, double[] acc) {
         double s00 = 0, s01 = 0, s02 = 0, s03 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0;
         double s20 = 0, s21 = 0, s22 = 0, s23 = 0, s30 = 0, s31 = 0, s32 = 0, s33 = 0;
         int a0 = a, a1 = a + ld, a2 = a + 2 * ld, a3 = a + 3 * ld;
@@ -676,6 +689,38 @@ public final class SparseCholesky {
             s10 += x1 * y0; s11 += x1 * y1; s12 += x1 * y2; s13 += x1 * y3;
             s20 += x2 * y0; s21 += x2 * y1; s22 += x2 * y2; s23 += x2 * y3;
             s30 += x3 * y0; s31 += x3 * y1; s32 += x3 * y2; s33 += x3 * y3;
+        }
+        acc[0] = s00; acc[1] = s01; acc[2] = s02; acc[3] = s03;
+        acc[4] = s10; acc[5] = s11; acc[6] = s12; acc[7] = s13;
+        acc[8] = s20; acc[9] = s21; acc[10] = s22; acc[11] = s23;
+        acc[12] = s30; acc[13] = s31; acc[14] = s32; acc[15] = s33;
+    }
+
+    /**
+     * acc[4i + j] = Σ_k x[a + i·ld + k] · x[b + j·ld + k] for a 4 × 4 block: fused multiply-adds
+     * where the JVM compiles {@link Math#fma} to the hardware instruction (about 15 % faster here),
+     * plain multiply-adds otherwise (a software {@code fma} would be very slow).
+     */
+    private static void dot44(double[] x, int a, int b, int ld, int len, double[] acc) {
+        if (HARDWARE_FMA) dot44Fused(x, a, b, ld, len, acc); else dot44Plain(x, a, b, ld, len, acc);
+    }
+
+    /** As {@link #dot44Plain}, with {@link Math#fma}. */
+    private static void dot44Fused(double[] x, int a, int b, int ld, int len, double[] acc) {
+        double s00 = 0, s01 = 0, s02 = 0, s03 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0;
+        double s20 = 0, s21 = 0, s22 = 0, s23 = 0, s30 = 0, s31 = 0, s32 = 0, s33 = 0;
+        int a0 = a, a1 = a + ld, a2 = a + 2 * ld, a3 = a + 3 * ld;
+        int b0 = b, b1 = b + ld, b2 = b + 2 * ld, b3 = b + 3 * ld;
+        for (int k = 0; k < len; k++) {
+            double x0 = x[a0 + k], x1 = x[a1 + k], x2 = x[a2 + k], x3 = x[a3 + k];
+            double y = x[b0 + k];
+            s00 = Math.fma(x0, y, s00); s10 = Math.fma(x1, y, s10); s20 = Math.fma(x2, y, s20); s30 = Math.fma(x3, y, s30);
+            y = x[b1 + k];
+            s01 = Math.fma(x0, y, s01); s11 = Math.fma(x1, y, s11); s21 = Math.fma(x2, y, s21); s31 = Math.fma(x3, y, s31);
+            y = x[b2 + k];
+            s02 = Math.fma(x0, y, s02); s12 = Math.fma(x1, y, s12); s22 = Math.fma(x2, y, s22); s32 = Math.fma(x3, y, s32);
+            y = x[b3 + k];
+            s03 = Math.fma(x0, y, s03); s13 = Math.fma(x1, y, s13); s23 = Math.fma(x2, y, s23); s33 = Math.fma(x3, y, s33);
         }
         acc[0] = s00; acc[1] = s01; acc[2] = s02; acc[3] = s03;
         acc[4] = s10; acc[5] = s11; acc[6] = s12; acc[7] = s13;
