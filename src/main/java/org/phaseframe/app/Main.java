@@ -35,6 +35,7 @@ public final class Main {
         Command command = switch (argv[0]) {
             case "fill" -> new FillCommand();
             case "tetrahedralize" -> new TetrahedralizeCommand();
+            case "analyse" -> new AnalyseCommand();
             default -> null;
         };
         if (command == null) {
@@ -70,6 +71,10 @@ public final class Main {
                       header); writes one tetrahedron per line as 0-based indices i,j,k,l and
                       prints points=N tetrahedra=M seconds=S (median build time of K builds);
                       --check verifies the result exactly first (verdict on stderr).
+                  phaseframe analyse STRUCTURE.json --out DIR [--catalogue FILE] [--threads N]
+                      Linear static analysis of a structure file (frame.json): load cases,
+                      combinations, EN 1993-1-1 member checks; writes DIR/results.json.
+                      Unstable frames (mechanisms) are reported by node and exit 2.
                   phaseframe help
                       This list.
 
