@@ -3,95 +3,236 @@ package org.phaseframe.app;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.phaseframe.boundary.Boundary;
+import org.phaseframe.boundary.SurfaceContact;
+import org.phaseframe.delaunay.FrameChecks;
+import org.phaseframe.delaunay.FrameQuality;
+import org.phaseframe.delaunay.Topology;
+import org.phaseframe.io.AtomicFiles;
 import org.phaseframe.io.BadInputException;
 import org.phaseframe.io.Json;
 import org.phaseframe.io.ParticlesCsv;
+import org.phaseframe.io.StructureJson;
 import org.phaseframe.io.VolumeLoader;
+import org.phaseframe.mesh.Mesh;
 import org.phaseframe.sim.Emitter;
+import org.phaseframe.sim.FreezeThaw;
 import org.phaseframe.sim.GasParameters;
+import org.phaseframe.sim.LiquidParameters;
 import org.phaseframe.sim.Particles;
 import org.phaseframe.sim.Rng;
 import org.phaseframe.sim.Simulation;
+import org.phaseframe.sim.SolidParameters;
+import org.phaseframe.sim.State;
+import org.phaseframe.sim.force.ForceLaw;
+import org.phaseframe.structure.ChsSection;
+import org.phaseframe.structure.Combination;
+import org.phaseframe.structure.Frame;
+import org.phaseframe.structure.InvalidFrameException;
+import org.phaseframe.structure.LoadCase;
 
 /**
- * {@code phaseframe fill VOLUME.obj --particles N --out DIR [options]}: the headless fill.
+ * {@code phaseframe fill VOLUME.obj --particles N --out DIR [options]}: the headless fill, a whole
+ * schedule gas → liquid → solid (→ freeze-thaw), with the same engine as the GUI.
  *
- * <p>Loads and checks the volume (the mesh doctor; {@code --repair} applies its repairs), emits the
- * particles from the emitter cube, runs the gas state, counts escaped particles with an independent
- * containment test and writes {@code DIR/report.json} and {@code DIR/particles.csv}. Every argument
- * and the volume are checked before anything is written.
+ * <p>Loads and checks the volume (the mesh doctor; {@code --repair} applies its repairs), places
+ * fixed particles, emits the particles, runs the gas for {@code --gas-steps}, the liquid until it
+ * settles (at most {@code --liquid-steps}), and the solid until it settles (at most
+ * {@code --solid-steps}), with {@code --freeze-thaw N} iterations in between. Escapes are counted on
+ * the frame's positions with an independent containment test. Writes {@code DIR/report.json},
+ * {@code DIR/particles.csv} and {@code DIR/frame.json}. Every argument and input is checked before
+ * anything is written; {@code run SCENARIO.json} takes the same settings from a file.
  */
 final class FillCommand implements Main.Command {
 
     /** Particle-face pairs up to which escapes are counted by the O(F) winding number; above, by ray parity. */
     static final long WINDING_CHECK_LIMIT = 400_000_000L;
 
+    static final Set<String> VALUED = Set.of("particles", "seed", "gas-steps", "temperature", "damping", "emitter", "out",
+            "liquid-steps", "solid-steps", "force-law", "influence-steps", "force-factor", "boundary-reduction",
+            "allowed-crossing-length", "min-radius-ratio", "fix-mesh-vertices", "supports", "supports-mode", "freeze-thaw",
+            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto");
+    static final Set<String> FLAGS = Set.of("repair");
+
+    /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
+    static final long DEFAULT_GAS_STEPS = 3000, DEFAULT_LIQUID_STEPS = 1000, DEFAULT_SOLID_STEPS = 20_000;
+
     @Override
     public int run(List<String> words, PrintStream out, PrintStream err) throws Exception {
-        Args a = Args.parse(words, Set.of("particles", "seed", "gas-steps", "temperature", "damping", "emitter", "out"), Set.of("repair"));
+        Args a = Args.parse(words, VALUED, FLAGS);
         if (a.positional().size() != 1) throw new BadInputException("fill needs exactly one VOLUME.obj, got " + a.positional().size() + " positional arguments");
-        Path volumeFile = Path.of(a.positional().get(0));
+        return execute(a, Path.of(a.positional().get(0)), out, err);
+    }
+
+    /** Runs a fill with parsed settings; shared with {@code run SCENARIO.json}. */
+    static int execute(Args a, Path volumeFile, PrintStream out, PrintStream err) throws Exception {
         int count = (int) a.integer("particles", -1, 1, 10_000_000);
         if (count < 0) throw new BadInputException("missing required option --particles");
         long seed = a.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
-        long gasSteps = a.integer("gas-steps", 10_000, 0, 1_000_000_000L);
+        long gasSteps = a.integer("gas-steps", DEFAULT_GAS_STEPS, 0, 1_000_000_000L);
+        long liquidSteps = a.integer("liquid-steps", DEFAULT_LIQUID_STEPS, 0, 1_000_000_000L);
+        long solidSteps = a.integer("solid-steps", DEFAULT_SOLID_STEPS, 0, 1_000_000_000L);
+        int freezeThaw = (int) a.integer("freeze-thaw", 0, 0, 1000);
         double temperature = a.real("temperature", Double.NaN, 0, Double.MAX_VALUE);
         double damping = a.real("damping", Double.NaN, 0, 0.999999);
         double[] emitterArg = a.reals("emitter", 4);
         if (emitterArg != null && !(emitterArg[3] > 0)) throw new BadInputException("option --emitter size must be positive, got " + emitterArg[3]);
+        LiquidParameters liquid = LiquidParameters.defaults();
+        try {
+            if (a.has("force-law")) liquid = liquid.withForceLaw(ForceLaw.byNumber((int) a.integer("force-law", 5, 1, 6)));
+            liquid = liquid.withInfluenceSteps((int) a.integer("influence-steps", liquid.influenceSteps(), 1, 4));
+            liquid = liquid.withForceFactor(a.real("force-factor", liquid.forceFactor(), Double.MIN_VALUE, 1e6));
+            liquid = liquid.withBoundaryReduction(a.real("boundary-reduction", liquid.boundaryReduction(), 1, 1e6));
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException(e.getMessage());
+        }
+        double allowed = a.real("allowed-crossing-length", 0, 0, Double.MAX_VALUE);
+        double minRatio = a.real("min-radius-ratio", DEFAULT_MIN_RATIO, 0, 1.0 / 3);
+        double power = a.real("force-factor-power", 4, Double.MIN_VALUE, 100);
+        String fixMesh = a.string("fix-mesh-vertices", "none");
+        if (!Set.of("none", "liquid", "both").contains(fixMesh)) throw new BadInputException("option --fix-mesh-vertices must be none, liquid or both, got '" + fixMesh + "'");
+        String supportsMode = a.string("supports-mode", "both");
+        if (!Set.of("liquid", "both").contains(supportsMode)) throw new BadInputException("option --supports-mode must be liquid or both, got '" + supportsMode + "'");
+        Path supportsFile = a.has("supports") ? Path.of(a.string("supports", "")) : null;
+        String supportsAuto = a.string("supports-auto", "bottom");
+        if (!Set.of("bottom", "none").contains(supportsAuto)) throw new BadInputException("option --supports-auto must be bottom or none, got '" + supportsAuto + "'");
+        SolidParameters solid = SolidParameters.defaults();
+        try {
+            solid = solid.withStiffness(a.real("stiffness", solid.axialStiffness(), Double.MIN_VALUE, Double.MAX_VALUE));
+            solid = solid.withGravity(a.real("gravity", solid.gravity(), 0, 1e3));
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException(e.getMessage());
+        }
+        ChsSection section = StructureJson.bundledCatalogue().find(a.string("section", DEFAULT_SECTION))
+                .orElseThrow(() -> new BadInputException("option --section: no section '" + a.string("section", "") + "' in the EN 10210 catalogue"));
+        Set<String> formats = FrameOutputs.parseFormats(a.string("formats", "json"));
         Path outDir = Path.of(a.required("out"));
         if (Files.exists(outDir) && !Files.isDirectory(outDir)) throw new BadInputException(outDir + ": --out exists and is not a directory");
 
         long t0 = System.nanoTime();
         VolumeLoader.Loaded vol = VolumeLoader.load(volumeFile, a.has("repair"));
         for (String action : vol.actions()) err.println("fill: repair: " + action);
-        Boundary boundary = Boundary.build(vol.mesh().xyz(), vol.mesh().triangles(), vol.tolerances());
+        Mesh mesh = vol.mesh();
+        Boundary boundary = Boundary.build(mesh.xyz(), mesh.triangles(), vol.tolerances());
         double volume = vol.report().volume();
+        double[] supportPoints = supportsFile == null ? null : FrameOutputs.readSupports(supportsFile);
         long t1 = System.nanoTime();
 
         Rng rng = new Rng(seed);
         GasParameters gas = GasParameters.defaults(volume);
-        if (!Double.isNaN(temperature)) gas = gas.withTemperature(temperature);
-        if (!Double.isNaN(damping)) gas = gas.withDamping(damping);
-        Emitter emitter;
-        if (emitterArg != null) {
-            emitter = new Emitter(emitterArg[0], emitterArg[1], emitterArg[2], emitterArg[3]);
-        } else {
-            emitter = Emitter.defaultFor(boundary, vol.mesh().bounds(), volume, rng);
+        try {
+            if (!Double.isNaN(temperature)) gas = gas.withTemperature(temperature);
+            if (!Double.isNaN(damping)) gas = gas.withDamping(damping);
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException(e.getMessage());
         }
         Particles particles = new Particles(count);
+        SurfaceContact contact = new SurfaceContact(mesh, boundary);
+        double[] moved = new double[3];
+        if (!fixMesh.equals("none")) {
+            for (int v = 0; v < mesh.vertexCount(); v++) {
+                contact.offsetVertexInward(v, vol.tolerances().inwardOffset(), moved);
+                particles.add(moved[0], moved[1], moved[2], true, fixMesh.equals("both"), mesh.x(v), mesh.y(v), mesh.z(v));
+            }
+        }
+        if (supportPoints != null) {
+            for (int k = 0; k < supportPoints.length / 3; k++) {
+                double x = supportPoints[3 * k], y = supportPoints[3 * k + 1], z = supportPoints[3 * k + 2];
+                try {
+                    contact.offsetInward(x, y, z, vol.tolerances().inwardOffset(), moved);
+                } catch (IllegalArgumentException e) {
+                    throw new BadInputException(supportsFile + ": support point " + (k + 1) + " (" + x + ", " + y + ", " + z + ") lies outside the volume");
+                }
+                particles.add(moved[0], moved[1], moved[2], true, supportsMode.equals("both"), x, y, z);
+            }
+        }
+        Emitter emitter = emitterArg != null ? new Emitter(emitterArg[0], emitterArg[1], emitterArg[2], emitterArg[3])
+                : Emitter.defaultFor(boundary, mesh.bounds(), volume, rng);
         try {
             emitter.emit(count, particles, boundary, rng);
         } catch (IllegalStateException e) {
             throw new BadInputException("option --emitter: " + e.getMessage());
         }
         Simulation sim = new Simulation(boundary, particles, gas, rng, volume);
-        ProgressPrinter progress = new ProgressPrinter(err, "fill: gas step");
-        sim.run(gasSteps, progress);
-        progress.done();
-        long t2 = System.nanoTime();
+        sim.setLiquid(liquid);
+        sim.setSolid(solid);
+        sim.setFilter(allowed, minRatio);
 
+        ProgressPrinter gasProgress = new ProgressPrinter(err, "fill: gas step");
+        sim.run(gasSteps, gasProgress);
+        gasProgress.done();
+        long t2 = System.nanoTime();
+        long liquidRun = 0;
+        if (liquidSteps > 0) {
+            sim.setState(State.LIQUID);
+            ProgressPrinter lp = new ProgressPrinter(err, "fill: liquid step");
+            liquidRun = sim.runUntilSettled(liquidSteps, lp);
+            lp.done();
+        }
+        boolean liquidSettled = sim.settled();
+        long t3 = System.nanoTime();
+        // Without supports given, the frame stands on the nodes at the bottom of the volume (within half
+        // a spacing of the lowest particle), re-selected before every freeze.
+        boolean autoSupports = particles.supportCount() == 0 && supportsAuto.equals("bottom");
+        FreezeThaw.SupportSelector selector = autoSupports ? FillCommand::supportBottom : null;
+        List<FreezeThaw.Iteration> iterations = List.of();
+        long solidRun = 0;
+        boolean solidSettled = false;
+        double maxDeflection = Double.NaN, sumDeflection = Double.NaN;
+        if (freezeThaw > 0) {
+            if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
+            iterations = FreezeThaw.run(sim, freezeThaw, Math.max(1, liquidSteps), Math.max(1, solidSteps), power, selector,
+                    new ProgressPrinter(err, "fill: freeze-thaw iteration"));
+        } else if (solidSteps > 0) {
+            if (selector != null) selector.select(particles);
+            sim.freeze();
+            ProgressPrinter sp = new ProgressPrinter(err, "fill: solid step");
+            solidRun = sim.runUntilSettled(solidSteps, sp);
+            sp.done();
+        }
+        if (sim.state() == State.SOLID) {
+            solidSettled = sim.settled();
+            maxDeflection = sim.maxDeflection();
+            sumDeflection = sim.sumDeflection();
+            if (!iterations.isEmpty()) solidRun = iterations.get(iterations.size() - 1).solidSteps();
+            sim.thaw(); // back to the frozen geometry, which is the frame
+        }
+        if (autoSupports && solidSteps == 0) supportBottom(particles);
+        long t4 = System.nanoTime();
+
+        // The frame, its quality and the independent checks, on the frame's geometry.
+        Frame frame;
+        try {
+            frame = FrameAssembler.assemble(sim, particles.positions(), section);
+        } catch (InvalidFrameException e) {
+            throw new IllegalStateException("the generated frame is invalid: " + e.problems().get(0), e);
+        }
+        Topology ft = sim.frame().frameTopology(sim.delaunay(), sim.topology());
+        double[] pos = particles.positions();
+        FrameQuality.Report q = new FrameQuality().measure(pos, sim.frame().keptTetrahedra(sim.delaunay()), sim.frame().keptCount(), ft);
+        int outside = FrameChecks.membersOutside(pos, ft, boundary, allowed);
+        double[] nodes = frame.positions();
+        FrameChecks.SurfaceGap gap = FrameChecks.surfaceGap(mesh.xyz(), mesh.triangles(), nodes, frame.nodeCount(), q.meanEdgeLength(), seed);
         int escaped = 0;
         boolean winding = (long) particles.size() * boundary.faceCount() <= WINDING_CHECK_LIMIT;
         for (int i = 0; i < particles.size(); i++) {
-            boolean inside = winding
-                    ? boundary.windingNumber(particles.x[i], particles.y[i], particles.z[i]) > 0.5
+            boolean inside = winding ? boundary.windingNumber(particles.x[i], particles.y[i], particles.z[i]) > 0.5
                     : boundary.contains(particles.x[i], particles.y[i], particles.z[i]);
             if (!inside) escaped++;
         }
-        long t3 = System.nanoTime();
+        long t5 = System.nanoTime();
 
         Map<String, Object> report = new LinkedHashMap<>();
         Map<String, Object> v = new LinkedHashMap<>();
         v.put("file", volumeFile.toString());
-        v.put("vertices", vol.mesh().vertexCount());
-        v.put("faces", vol.mesh().faceCount());
-        v.put("shells", vol.mesh().shellCount());
+        v.put("vertices", mesh.vertexCount());
+        v.put("faces", mesh.faceCount());
+        v.put("shells", mesh.shellCount());
         v.put("volume", volume);
         v.put("watertight", vol.report().watertight());
         v.put("repairs", vol.actions());
@@ -99,29 +240,113 @@ final class FillCommand implements Main.Command {
         report.put("seed", seed);
         report.put("particles", particles.size());
         report.put("fixed", particles.fixedCount());
+        report.put("supports", particles.supportCount());
+        report.put("supportsFrom", autoSupports ? "bottom (nodes within half a spacing of the lowest)" : supportPoints != null ? "supports file" : fixMesh.equals("both") ? "mesh vertices" : "none");
         report.put("escaped", escaped);
         report.put("escapedTest", winding ? "generalised winding number" : "ray parity (BVH)");
         report.put("facesHitFraction", sim.facesHitFraction());
+        Map<String, Object> fr = new LinkedHashMap<>();
+        fr.put("nodes", frame.nodeCount());
+        fr.put("members", sim.frame().memberCount());
+        fr.put("hiddenMembers", sim.frame().hiddenMemberCount());
+        fr.put("tetrahedra", sim.frame().keptCount());
+        fr.put("delaunayTetrahedra", sim.delaunay().tetrahedronCount());
+        fr.put("hullFaces", frame.faceCount());
+        fr.put("section", section.designation());
+        fr.put("massKg", frame.mass());
+        report.put("frame", fr);
+        Map<String, Object> qu = new LinkedHashMap<>();
+        qu.put("equilateralFitness", q.equilateralFitness());
+        qu.put("meanRadiusRatio", q.meanRadiusRatio());
+        qu.put("minRadiusRatio", q.minRadiusRatio());
+        qu.put("p01RadiusRatio", q.p01RadiusRatio());
+        qu.put("slivers", q.slivers());
+        qu.put("edgeLengthMean", q.meanEdgeLength());
+        qu.put("edgeLengthStd", q.edgeLengthStd());
+        qu.put("edgeLengthCV", q.edgeLengthCV());
+        qu.put("valenceMean", q.meanValence());
+        qu.put("surfaceGapP95", gap.p95());
+        qu.put("surfaceGapMax", gap.max());
+        qu.put("membersOutside", outside);
+        report.put("quality", qu);
         Map<String, Object> g = new LinkedHashMap<>();
-        g.put("steps", sim.steps());
+        g.put("steps", gasSteps);
         g.put("temperature", gas.temperature());
         g.put("damping", gas.damping());
         g.put("timeStep", gas.timeStep());
         g.put("emitter", Map.of("centre", List.of(emitter.cx(), emitter.cy(), emitter.cz()), "size", emitter.size()));
         g.put("bounces", sim.bounces());
         report.put("gas", g);
+        Map<String, Object> lq = new LinkedHashMap<>();
+        lq.put("steps", liquidRun);
+        lq.put("settled", liquidSettled);
+        lq.put("forceLaw", liquid.forceLaw().number);
+        lq.put("forceFactor", liquid.forceFactor());
+        lq.put("influenceSteps", liquid.influenceSteps());
+        lq.put("boundaryReduction", liquid.boundaryReduction());
+        lq.put("spacing", sim.spacing());
+        lq.put("allowedCrossingLength", allowed);
+        lq.put("minRadiusRatio", minRatio);
+        report.put("liquid", lq);
+        Map<String, Object> so = new LinkedHashMap<>();
+        so.put("steps", solidRun);
+        so.put("settled", solidSettled);
+        so.put("maxDeflection", maxDeflection);
+        so.put("sumDeflection", sumDeflection);
+        so.put("axialStiffness", solid.axialStiffness());
+        so.put("weightPerLength", solid.weightPerLength());
+        so.put("gravity", solid.gravity());
+        report.put("solid", so);
+        List<Map<String, Object>> ftList = new ArrayList<>();
+        for (FreezeThaw.Iteration it : iterations) {
+            Map<String, Object> m = new LinkedHashMap<>();
+            m.put("iteration", it.iteration());
+            m.put("maxDeflection", it.maxDeflection());
+            m.put("sumDeflection", it.sumDeflection());
+            m.put("liquidSteps", it.liquidSteps());
+            m.put("solidSteps", it.solidSteps());
+            ftList.add(m);
+        }
+        report.put("freezeThaw", ftList);
         Map<String, Object> timings = new LinkedHashMap<>();
         timings.put("loadSeconds", (t1 - t0) * 1e-9);
         timings.put("gasSeconds", (t2 - t1) * 1e-9);
-        timings.put("checkSeconds", (t3 - t2) * 1e-9);
+        timings.put("liquidSeconds", (t3 - t2) * 1e-9);
+        timings.put("solidSeconds", (t4 - t3) * 1e-9);
+        timings.put("checkSeconds", (t5 - t4) * 1e-9);
         timings.put("totalSeconds", (System.nanoTime() - t0) * 1e-9);
         report.put("timings", timings);
 
+        List<LoadCase> cases = List.of(new LoadCase("G", true, List.of(), List.of()));
+        List<Combination> combos = List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
+                new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
         Files.createDirectories(outDir);
-        ParticlesCsv.write(particles, outDir.resolve("particles.csv"));
-        Json.write(report, outDir.resolve("report.json"));
-        out.println("particles=" + particles.size() + " escaped=" + escaped + " facesHitFraction=" + sim.facesHitFraction()
-                + " out=" + outDir);
+        ParticlesCsv.write(particles, outDir.resolve("particles.csv"), true);
+        FrameOutputs.write(frame, cases, combos, formats, outDir);
+        AtomicFiles.write(outDir.resolve("report.json"), Json.bytes(report));
+        out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + sim.frame().memberCount()
+                + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness()) + " out=" + outDir);
         return 0;
     }
+
+    /** Marks as supports (solid state only) the particles within half a spacing of the lowest one. */
+    static void supportBottom(Particles p) {
+        int n = p.size();
+        if (n == 0) return;
+        double min = Double.POSITIVE_INFINITY, max = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            min = Math.min(min, p.z[i]);
+            max = Math.max(max, p.z[i]);
+        }
+        double band = Math.max(0.5 * Math.cbrt((max - min) * (max - min) * (max - min) / n), 0);
+        // Half the spacing of the particles' own bounds, at least the lowest three particles.
+        for (int i = 0; i < n; i++) p.support[i] = p.fixed[i] && p.support[i] || p.z[i] <= min + band;
+    }
+
+    /** Default minimum r/R of frame tetrahedra peeled from the hull (thesis slider, 0 to 1/3). */
+    static final double DEFAULT_MIN_RATIO = 0.02;
+
+    /** Default member section: the one the solid's default stiffness describes. */
+    static final String DEFAULT_SECTION = "CHS 88.9x5.0";
+
 }

@@ -200,4 +200,33 @@ public final class AdaptedFrame {
         for (int k = 0; k < f.edgeCount(); k++) f.setHidden(k, topo.isHidden(topo.edgeIndex(e[2 * k], e[2 * k + 1])));
         return f;
     }
+
+    /**
+     * Hull faces of the kept tetrahedra — faces with a kept tetrahedron on one side and none (or a
+     * rejected one) on the other — 3 point indices each, ordered so the right-hand normal points out of
+     * the frame. After peeling they follow a concave boundary; they carry the frame's area loads.
+     */
+    public int[] keptHullFaces(Delaunay d) {
+        int[] t = d.tetrahedra();
+        int[] nb = d.neighbours();
+        int count = 0;
+        for (int s = 0; s < d.tetrahedronCount(); s++) {
+            if (!kept[s]) continue;
+            for (int f = 0; f < 4; f++) {
+                int o = nb[4 * s + f];
+                if (o < 0 || !kept[o]) count++;
+            }
+        }
+        int[] out = new int[3 * count];
+        int at = 0;
+        for (int s = 0; s < d.tetrahedronCount(); s++) {
+            if (!kept[s]) continue;
+            for (int f = 0; f < 4; f++) {
+                int o = nb[4 * s + f];
+                if (o >= 0 && kept[o]) continue;
+                for (int k = 0; k < 3; k++) out[at++] = t[4 * s + Delaunay.FACE[f][k]];
+            }
+        }
+        return out;
+    }
 }

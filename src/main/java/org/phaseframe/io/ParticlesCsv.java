@@ -13,16 +13,22 @@ public final class ParticlesCsv {
 
     private ParticlesCsv() {}
 
-    public static String toText(Particles p) {
+    /**
+     * The CSV text; with {@code exact}, fixed particles are written at their exact positions (on the
+     * boundary, before the inward offset of the adapted Delaunay), as for every export.
+     */
+    public static String toText(Particles p, boolean exact) {
         StringBuilder b = new StringBuilder(48 * p.size() + 16);
         b.append("x,y,z,fixed\n");
         for (int i = 0; i < p.size(); i++) {
-            b.append(p.x[i]).append(',').append(p.y[i]).append(',').append(p.z[i]).append(',').append(p.fixed[i] ? '1' : '0').append('\n');
+            boolean e = exact && p.fixed[i];
+            b.append(e ? p.ex[i] : p.x[i]).append(',').append(e ? p.ey[i] : p.y[i]).append(',').append(e ? p.ez[i] : p.z[i])
+                    .append(',').append(p.fixed[i] ? '1' : '0').append('\n');
         }
         return b.toString();
     }
 
-    public static void write(Particles p, Path file) throws IOException {
-        AtomicFiles.write(file, toText(p).getBytes(StandardCharsets.UTF_8));
+    public static void write(Particles p, Path file, boolean exact) throws IOException {
+        AtomicFiles.write(file, toText(p, exact).getBytes(StandardCharsets.UTF_8));
     }
 }

@@ -39,7 +39,7 @@ public record LiquidParameters(ForceLaw forceLaw, double forceFactor, int influe
 
     /** Defaults: force 5 (1/x⁴, the thesis's best), two steps of influence. */
     public static LiquidParameters defaults() {
-        return new LiquidParameters(ForceLaw.INVERSE_FOURTH, 0.002, 2, 2.0, 0.2, 0, 0.99, 0.2, 2e-4);
+        return new LiquidParameters(ForceLaw.INVERSE_FOURTH, 0.002, 2, 2.0, 0.2, 0, 0.99, 0.2, 2e-3);
     }
 
     public LiquidParameters withForceLaw(ForceLaw l) { return new LiquidParameters(l, forceFactor, influenceSteps, boundaryReduction, cutoff, temperature, cooling, damping, settle); }

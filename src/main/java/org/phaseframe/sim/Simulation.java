@@ -74,6 +74,11 @@ public final class Simulation {
     private int surfaceAge = Integer.MAX_VALUE;
     private final double[] closest = new double[3];
     private long crossingTests;
+    private double[] odometer = new double[0];
+    private final CrossingCache crossingCache = new CrossingCache(1 << 18);
+
+    /** Travel (in spacings) of a pair's two particles after which its cached outside length is recomputed. */
+    static final double CROSSING_STALENESS = 0.05;
 
     /** Steps between exact surface-distance refreshes; in between the bound shrinks by each particle's travel. */
     static final int SURFACE_DISTANCE_REFRESH = 10;
@@ -290,6 +295,7 @@ public final class Simulation {
             double step = Math.sqrt(dx * dx + dy * dy + dz * dz);
             moved += step;
             if (i < slack.length) slack[i] += step;
+            if (i < odometer.length) odometer[i] += step;
             free++;
         }
         lastMeanStep = free == 0 ? 0 : moved / free;
@@ -364,7 +370,12 @@ public final class Simulation {
         var law = liquid.forceLaw();
         double[] ff = p.forceFactor;
         if (extra > 0) refreshSurfaceDistances();
-        double[] sd = surfaceDistance, sl = slack;
+        if (odometer.length < n) {
+            odometer = new double[n + n / 4];
+            crossingCache.clear();
+        }
+        double[] sd = surfaceDistance, sl = slack, od = odometer;
+        double staleness = CROSSING_STALENESS * ell;
         for (int i = 0; i < n; i++) {
             int m = topo.neighbourhood(i, k, false, nbr);
             double xi = p.x[i], yi = p.y[i], zi = p.z[i];
@@ -376,8 +387,15 @@ public final class Simulation {
                 if (d == 0) continue;
                 double eff = d;
                 if (extra > 0 && (sd[i] - sl[i]) + (sd[j] - sl[j]) <= d) {
-                    crossingTests++;
-                    eff += extra * frame.outsideLength(boundary, xyz, i, j);
+                    double travel = od[i] + od[j];
+                    int slot = crossingCache.find(i, j);
+                    double out = crossingCache.get(slot, travel, staleness);
+                    if (Double.isNaN(out)) {
+                        crossingTests++;
+                        out = frame.outsideLength(boundary, xyz, i, j);
+                        crossingCache.put(slot, i, j, out, travel);
+                    }
+                    eff += extra * out;
                 }
                 double a = scale * law.magnitude(eff * inv, cutoff) * 0.5 * (ff[i] + ff[j]);
                 if (a == 0) continue;
@@ -620,6 +638,7 @@ public final class Simulation {
         if (state == State.SOLID) throw new IllegalStateException("particles cannot be deleted in the solid state");
         particles.remove(i);
         surfaceAge = Integer.MAX_VALUE;
+        crossingCache.clear();
         topologyCurrent = false;
         frameCurrent = false;
     }
@@ -642,6 +661,7 @@ public final class Simulation {
             deleted++;
         }
         surfaceAge = Integer.MAX_VALUE;
+        crossingCache.clear();
         topologyCurrent = false;
         frameCurrent = false;
         return deleted;
@@ -650,6 +670,7 @@ public final class Simulation {
     /** Tells the simulation that particles were added or changed from outside (emitter, fixed particles). */
     public void particlesChanged() {
         surfaceAge = Integer.MAX_VALUE;
+        crossingCache.clear();
         topologyCurrent = false;
         frameCurrent = false;
     }

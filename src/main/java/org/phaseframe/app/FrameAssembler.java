@@ -1,0 +1,54 @@
+package org.phaseframe.app;
+
+import org.phaseframe.delaunay.AdaptedFrame;
+import org.phaseframe.delaunay.Topology;
+import org.phaseframe.sim.Particles;
+import org.phaseframe.sim.Simulation;
+import org.phaseframe.structure.ChsSection;
+import org.phaseframe.structure.Frame;
+import org.phaseframe.structure.InvalidFrameException;
+import org.phaseframe.structure.Material;
+
+/**
+ * Turns the simulation's adapted frame into a structural {@link Frame}: a node per particle used by
+ * a member (node id = particle index), at its exact position (fixed boundary particles restored from
+ * their inward offset, thesis "Adapted Delaunay"); a member per edge of a kept tetrahedron, hidden
+ * where the adapted filter hid it; supports on all three axes for particles fixed in the solid; the
+ * hull faces of the kept tetrahedra as faces for area loads. Every member gets {@code section}.
+ */
+final class FrameAssembler {
+
+    private FrameAssembler() {}
+
+    /** The frame of the current particle positions of {@code sim} (taken before any solid deflection). */
+    static Frame assemble(Simulation sim, double[] positions, ChsSection section) throws InvalidFrameException {
+        if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
+        AdaptedFrame af = sim.frame();
+        Topology ft = af.frameTopology(sim.delaunay(), sim.topology());
+        Particles p = sim.particles();
+        int n = p.size();
+        int[] node = new int[n];
+        java.util.Arrays.fill(node, -1);
+        int[] e = ft.edges();
+        Frame.Builder b = Frame.builder(Material.S355);
+        for (int k = 0; k < ft.edgeCount(); k++) {
+            for (int end = 0; end < 2; end++) {
+                int i = e[2 * k + end];
+                if (node[i] >= 0) continue;
+                double x = p.fixed[i] ? p.ex[i] : positions[3 * i];
+                double y = p.fixed[i] ? p.ey[i] : positions[3 * i + 1];
+                double z = p.fixed[i] ? p.ez[i] : positions[3 * i + 2];
+                boolean s = p.support[i];
+                node[i] = b.node(i, x, y, z, s, s, s);
+            }
+        }
+        for (int k = 0; k < ft.edgeCount(); k++) {
+            b.member(k, node[e[2 * k]], node[e[2 * k + 1]], section.area(), section, ft.isHidden(k));
+        }
+        int[] faces = af.keptHullFaces(sim.delaunay());
+        for (int f = 0; f < faces.length / 3; f++) {
+            b.face(f, node[faces[3 * f]], node[faces[3 * f + 1]], node[faces[3 * f + 2]]);
+        }
+        return b.build();
+    }
+}
