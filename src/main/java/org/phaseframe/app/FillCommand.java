@@ -225,6 +225,25 @@ final class FillCommand implements Main.Command {
                     : boundary.contains(particles.x[i], particles.y[i], particles.z[i]);
             if (!inside) escaped++;
         }
+        // The frame as a structure: is it stable, and how far does it deflect under self-weight?
+        Map<String, Object> an = new LinkedHashMap<>();
+        List<LoadCase> cases = List.of(new LoadCase("G", true, List.of(), List.of()));
+        List<Combination> combos = List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
+                new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
+        if (!frame.hasSupports()) {
+            an.put("stable", false);
+            an.put("problem", "no supports");
+        } else {
+            try {
+                org.phaseframe.structure.AnalysisResult r = new org.phaseframe.structure.Analysis(frame, 1).run(cases, List.of());
+                an.put("stable", true);
+                an.put("maxDisplacementSelfWeight", r.cases().get(0).maxDisplacement());
+            } catch (org.phaseframe.structure.UnstableFrameException e) {
+                an.put("stable", false);
+                an.put("problem", e.getMessage());
+                an.put("unstableNodes", e.nodeIds());
+            }
+        }
         long t5 = System.nanoTime();
 
         Map<String, Object> report = new LinkedHashMap<>();
@@ -252,6 +271,7 @@ final class FillCommand implements Main.Command {
         fr.put("tetrahedra", sim.frame().keptCount());
         fr.put("delaunayTetrahedra", sim.delaunay().tetrahedronCount());
         fr.put("hullFaces", frame.faceCount());
+        fr.put("prunedLooseNodes", sim.frame().prunedNodeCount());
         fr.put("section", section.designation());
         fr.put("massKg", frame.mass());
         report.put("frame", fr);
@@ -308,6 +328,7 @@ final class FillCommand implements Main.Command {
             ftList.add(m);
         }
         report.put("freezeThaw", ftList);
+        report.put("analysis", an);
         Map<String, Object> timings = new LinkedHashMap<>();
         timings.put("loadSeconds", (t1 - t0) * 1e-9);
         timings.put("gasSeconds", (t2 - t1) * 1e-9);
@@ -317,9 +338,6 @@ final class FillCommand implements Main.Command {
         timings.put("totalSeconds", (System.nanoTime() - t0) * 1e-9);
         report.put("timings", timings);
 
-        List<LoadCase> cases = List.of(new LoadCase("G", true, List.of(), List.of()));
-        List<Combination> combos = List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
-                new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
         Files.createDirectories(outDir);
         ParticlesCsv.write(particles, outDir.resolve("particles.csv"), true);
         FrameOutputs.write(frame, cases, combos, formats, outDir);

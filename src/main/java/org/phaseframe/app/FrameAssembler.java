@@ -31,7 +31,11 @@ final class FrameAssembler {
         java.util.Arrays.fill(node, -1);
         int[] e = ft.edges();
         Frame.Builder b = Frame.builder(Material.S355);
+        Topology full = sim.topology();
+        boolean[] keep = new boolean[ft.edgeCount()];
+        for (int k = 0; k < ft.edgeCount(); k++) keep[k] = af.isMember(full.edgeIndex(e[2 * k], e[2 * k + 1]));
         for (int k = 0; k < ft.edgeCount(); k++) {
+            if (!keep[k]) continue;
             for (int end = 0; end < 2; end++) {
                 int i = e[2 * k + end];
                 if (node[i] >= 0) continue;
@@ -43,11 +47,12 @@ final class FrameAssembler {
             }
         }
         for (int k = 0; k < ft.edgeCount(); k++) {
-            b.member(k, node[e[2 * k]], node[e[2 * k + 1]], section.area(), section, ft.isHidden(k));
+            if (keep[k]) b.member(k, node[e[2 * k]], node[e[2 * k + 1]], section.area(), section, ft.isHidden(k));
         }
         int[] faces = af.keptHullFaces(sim.delaunay());
         for (int f = 0; f < faces.length / 3; f++) {
-            b.face(f, node[faces[3 * f]], node[faces[3 * f + 1]], node[faces[3 * f + 2]]);
+            int a = node[faces[3 * f]], c = node[faces[3 * f + 1]], d = node[faces[3 * f + 2]];
+            if (a >= 0 && c >= 0 && d >= 0) b.face(f, a, c, d);
         }
         return b.build();
     }

@@ -52,6 +52,18 @@ public final class AdaptedFrame {
      * @param minRatio        r/R threshold for flat tetrahedra, in [0, 1/3] (ρ/3; 0 rejects none)
      */
     public void build(Delaunay d, Topology topo, Boundary boundary, double allowedCrossing, double minRatio) {
+        build(d, topo, boundary, allowedCrossing, minRatio, null);
+    }
+
+    /**
+     * As {@link #build(Delaunay, Topology, Boundary, double, double)}, then prunes loose nodes: a node
+     * (not {@code anchored}) whose visible members do not span three dimensions — fewer than three
+     * members not in one plane — would be a mechanism, so its members are dropped from the frame, and
+     * the pass repeats until every node is braced. Anchored nodes (supports) need no members.
+     *
+     * @param anchored per point, true for supports; null for none
+     */
+    public void build(Delaunay d, Topology topo, Boundary boundary, double allowedCrossing, double minRatio, boolean[] anchored) {
         if (!(allowedCrossing >= 0)) throw new IllegalArgumentException("allowable intersecting edge length must be ≥ 0, got " + allowedCrossing);
         if (!(minRatio >= 0 && minRatio <= 1.0 / 3)) throw new IllegalArgumentException("minimum radius ratio r/R must be in [0, 1/3], got " + minRatio);
         double[] p = d.points();
@@ -78,6 +90,7 @@ public final class AdaptedFrame {
                 for (int b = a + 1; b < 4; b++) member[topo.edgeIndex(t[4 * s + a], t[4 * s + b])] = true;
             }
         }
+        prunedNodes = prune(d.points(), topo, anchored);
         memberCount = 0;
         hiddenMemberCount = 0;
         for (int k = 0; k < edgeCount; k++) {
@@ -152,6 +165,65 @@ public final class AdaptedFrame {
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
+    private int prunedNodes;
+
+    /** Nodes whose members were dropped by the last build because they did not brace them. */
+    public int prunedNodeCount() { return prunedNodes; }
+
+    /** Sine of the angle below which member directions count as parallel or coplanar when bracing a node. */
+    public static final double BRACING_SINE = 1e-3;
+
+    private int prune(double[] p, Topology topo, boolean[] anchored) {
+        int n = topo.pointCount();
+        int[] off = topo.offsets(), adj = topo.adjacency(), adjE = topo.adjacencyEdge();
+        int pruned = 0;
+        boolean changed = true;
+        while (changed) {
+            changed = false;
+            for (int i = 0; i < n; i++) {
+                if (anchored != null && i < anchored.length && anchored[i]) continue;
+                int visible = 0;
+                for (int s = off[i]; s < off[i + 1]; s++) if (member[adjE[s]] && !topo.isHidden(adjE[s])) visible++;
+                if (visible == 0 || braced(p, i, off, adj, adjE, topo)) continue;
+                for (int s = off[i]; s < off[i + 1]; s++) member[adjE[s]] = false;
+                pruned++;
+                changed = true;
+            }
+        }
+        return pruned;
+    }
+
+    /** Whether node i's visible members span three dimensions. */
+    private boolean braced(double[] p, int i, int[] off, int[] adj, int[] adjE, Topology topo) {
+        double ax = 0, ay = 0, az = 0, bx = 0, by = 0, bz = 0;
+        int found = 0;
+        for (int s = off[i]; s < off[i + 1]; s++) {
+            if (!member[adjE[s]] || topo.isHidden(adjE[s])) continue;
+            int j = adj[s];
+            double dx = p[3 * j] - p[3 * i], dy = p[3 * j + 1] - p[3 * i + 1], dz = p[3 * j + 2] - p[3 * i + 2];
+            double l = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            if (l == 0) continue;
+            dx /= l;
+            dy /= l;
+            dz /= l;
+            if (found == 0) {
+                ax = dx; ay = dy; az = dz;
+                found = 1;
+            } else if (found == 1) {
+                double cx = ay * dz - az * dy, cy = az * dx - ax * dz, cz = ax * dy - ay * dx;
+                if (Math.sqrt(cx * cx + cy * cy + cz * cz) > BRACING_SINE) {
+                    bx = dx; by = dy; bz = dz;
+                    found = 2;
+                }
+            } else {
+                double triple = dx * (ay * bz - az * by) + dy * (az * bx - ax * bz) + dz * (ax * by - ay * bx);
+                double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+                if (Math.abs(triple) > BRACING_SINE * Math.sqrt(cx * cx + cy * cy + cz * cz)) return true;
+            }
+        }
+        return false;
+    }
+
     /** Whether edge {@code e} leaves the volume (whatever its length). */
     public boolean crosses(int e) { return crossing[e]; }
 
@@ -191,13 +263,17 @@ public final class AdaptedFrame {
 
     /**
      * The frame's own edge graph: the edges of the kept tetrahedra, with the hidden flags of
-     * {@code topo}. Built anew (for reports and exports, not for the liquid's hot loop).
+     * {@code topo}; members pruned at loose nodes are hidden as well (use {@link #isMember} to tell). Built anew (for reports and exports, not for the liquid's hot loop).
      */
     public Topology frameTopology(Delaunay d, Topology topo) {
         Topology f = new Topology();
         f.build(keptTetrahedra(d), keptCount, d.pointCount());
         int[] e = f.edges();
-        for (int k = 0; k < f.edgeCount(); k++) f.setHidden(k, topo.isHidden(topo.edgeIndex(e[2 * k], e[2 * k + 1])));
+        for (int k = 0; k < f.edgeCount(); k++) {
+            int full = topo.edgeIndex(e[2 * k], e[2 * k + 1]);
+            // Members dropped by pruning are hidden here too: they carry nothing and brace nothing.
+            f.setHidden(k, topo.isHidden(full) || !member[full]);
+        }
         return f;
     }
 

@@ -329,7 +329,7 @@ public final class Simulation {
     public boolean updateFrame() {
         if (!updateTopology()) return false;
         if (!frameCurrent) {
-            frame.build(dt, topo, boundary, allowedCrossing, minRadiusRatio);
+            frame.build(dt, topo, boundary, allowedCrossing, minRadiusRatio, particles.support);
             frameCurrent = true;
         }
         return true;
@@ -441,6 +441,7 @@ public final class Simulation {
      */
     public void freeze() {
         if (state == State.SOLID) return;
+        frameCurrent = false; // supports may have been re-selected
         if (!updateFrame()) throw new IllegalStateException("cannot freeze: the particles have no tetrahedralisation (fewer than four, or all coplanar)");
         Particles p = particles;
         int n = p.size();
@@ -495,12 +496,14 @@ public final class Simulation {
         Arrays.fill(strain, 0, springCount, 0);
         Arrays.fill(particleStrain, 0, n, 0);
         maxDeflection = 0;
+        lastKinetic = 0;
         solidSettled = false;
         state = State.SOLID;
         stateSteps = 0;
     }
 
     private double maxDeflection;
+    private double lastKinetic;
 
     private void solidStep() {
         Particles p = particles;
@@ -527,6 +530,7 @@ public final class Simulation {
         double ground = solid.groundPlane();
         double largestStep = 0;
         double largestDeflection = 0;
+        double kinetic = 0;
         for (int i = 0; i < n; i++) {
             if (solidFixed[i]) continue;
             double m = mass[i];
@@ -542,10 +546,24 @@ public final class Simulation {
             p.y[i] = ny;
             p.z[i] = nz;
             double sx = nx - x, sy = ny - y, sz = nz - z;
-            largestStep = Math.max(largestStep, Math.sqrt(sx * sx + sy * sy + sz * sz));
+            double s2 = sx * sx + sy * sy + sz * sz;
+            kinetic += m * s2;
+            largestStep = Math.max(largestStep, Math.sqrt(s2));
             double ux = nx - frozen[3 * i], uy = ny - frozen[3 * i + 1], uz = nz - frozen[3 * i + 2];
             largestDeflection = Math.max(largestDeflection, Math.sqrt(ux * ux + uy * uy + uz * uz));
         }
+        // Kinetic damping (dynamic relaxation, Day 1965; Barnes 1999): when the kinetic energy passes a
+        // peak, the frame is near a static state along its motion, so every velocity is zeroed there.
+        if (kinetic < lastKinetic) {
+            for (int i = 0; i < n; i++) {
+                if (solidFixed[i]) continue;
+                p.px[i] = p.x[i];
+                p.py[i] = p.y[i];
+                p.pz[i] = p.z[i];
+            }
+            kinetic = 0;
+        }
+        lastKinetic = kinetic;
         maxDeflection = largestDeflection;
         solidSettled = largestDeflection > 0 ? largestStep < solid.settle() * largestDeflection : stateSteps > 10;
         Arrays.fill(particleStrain, 0, n, 0);

@@ -9,7 +9,8 @@ package org.phaseframe.sim;
  * @param weightPerLength   mass per metre of member (kg/m); a node's mass is half its members' rest
  *                          length times this
  * @param gravity           gravitational acceleration (m/s², acting along −z), ≥ 0
- * @param damping           fraction of velocity lost per step, in [0, 1): dynamic relaxation to the static state
+ * @param damping           fraction of velocity lost per step, in [0, 1), on top of the kinetic damping
+ *                          that takes the solid to its static state (dynamic relaxation)
  * @param groundPlane       height of a ground plane the nodes collide with (m), or NaN for none
  * @param settle            the solid is settled when the largest node displacement in a step falls
  *                          below {@code settle} times the largest deflection so far (> 0)
@@ -32,7 +33,7 @@ public record SolidParameters(double axialStiffness, double weightPerLength, dou
     }
 
     public static SolidParameters defaults() {
-        return new SolidParameters(DEFAULT_EA, DEFAULT_WEIGHT, 9.81, 0.02, Double.NaN, 1e-6);
+        return new SolidParameters(DEFAULT_EA, DEFAULT_WEIGHT, 9.81, 0.0, Double.NaN, 1e-5);
     }
 
     public SolidParameters withStiffness(double ea) { return new SolidParameters(ea, weightPerLength, gravity, damping, groundPlane, settle); }
