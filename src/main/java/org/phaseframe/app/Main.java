@@ -34,6 +34,7 @@ public final class Main {
         List<String> rest = Arrays.asList(argv).subList(1, argv.length);
         Command command = switch (argv[0]) {
             case "fill" -> new FillCommand();
+            case "run" -> new RunCommand();
             case "tetrahedralize" -> new TetrahedralizeCommand();
             case "analyse" -> new AnalyseCommand();
             default -> null;
@@ -62,10 +63,20 @@ public final class Main {
                 Phaseframe: fill a closed, irregular volume with a tetrahedral space frame.
 
                 Commands:
-                  phaseframe fill VOLUME.obj --particles N --out DIR [--seed S] [--gas-steps G]
-                                 [--temperature T] [--emitter x,y,z,size] [--repair]
-                      Emit N particles, run G Brownian gas steps inside the volume, write
-                      DIR/report.json and DIR/particles.csv.
+                  phaseframe fill VOLUME.obj --particles N --out DIR [options]
+                      Fill the volume: gas, liquid until settled, solid (and freeze-thaw);
+                      writes DIR/report.json, DIR/particles.csv and DIR/frame.json. Options:
+                        --seed S  --gas-steps G  --liquid-steps L  --solid-steps M
+                        --temperature T (m/s²)  --damping D  --emitter x,y,z,size (m)
+                        --force-law 1..6  --influence-steps 1..4  --force-factor F
+                        --boundary-reduction R (≥1)  --allowed-crossing-length L (m)
+                        --min-radius-ratio r/R (0..1/3)  --fix-mesh-vertices none|liquid|both
+                        --supports FILE.obj  --supports-mode liquid|both  --supports-auto bottom|none
+                        --freeze-thaw N  --force-factor-power P  --section "CHS 88.9x5.0"
+                        --stiffness EA (N)  --gravity g (m/s²)  --formats json,...  --repair
+                  phaseframe run SCENARIO.json [--out DIR]
+                      The same fill with its settings in a JSON file (keys = option names,
+                      plus "volume").
                   phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K] [--check]
                       Delaunay tetrahedralisation of points (one x,y,z per line, optional
                       header); writes one tetrahedron per line as 0-based indices i,j,k,l and

@@ -32,7 +32,8 @@ class FillCommandTest {
     @Test
     void fillWritesReportAndParticles(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("out");
-        Run r = run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000", "--out", out.toString());
+        Run r = run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000",
+                "--liquid-steps", "100", "--solid-steps", "3000", "--out", out.toString());
         assertEquals(0, r.code(), r.err());
         JsonNode rep = Json.mapper().readTree(out.resolve("report.json").toFile());
         assertEquals(300, rep.get("particles").asInt());
@@ -54,8 +55,25 @@ class FillCommandTest {
         assertEquals("0", cells[3]);
         // Same seed, same run: identical particles.
         Path out2 = dir.resolve("out2");
-        assertEquals(0, run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000", "--out", out2.toString()).code());
+        assertEquals(0, run("fill", "resources/meshes/bottleneck.obj", "--particles", "300", "--seed", "4", "--gas-steps", "3000",
+                "--liquid-steps", "100", "--solid-steps", "3000", "--out", out2.toString()).code());
         assertEquals(Files.readString(out.resolve("particles.csv")), Files.readString(out2.resolve("particles.csv")));
+        assertEquals(Files.readString(out.resolve("frame.json")), Files.readString(out2.resolve("frame.json")));
+        // The frame and its quality (PRODUCT.md keys).
+        assertTrue(rep.at("/frame/nodes").asInt() > 250);
+        assertTrue(rep.at("/frame/members").asInt() > rep.at("/frame/nodes").asInt() * 3);
+        assertTrue(rep.at("/frame/tetrahedra").asInt() > 0);
+        assertTrue(rep.at("/frame/hiddenMembers").isInt());
+        assertEquals(0, rep.at("/quality/membersOutside").asInt());
+        double eg = rep.at("/quality/equilateralFitness").asDouble();
+        assertTrue(eg > 0 && eg < 1.0 / 3, "eg " + eg);
+        assertTrue(rep.at("/quality/surfaceGapP95").asDouble() > 0);
+        assertTrue(rep.at("/quality/edgeLengthCV").asDouble() > 0);
+        assertTrue(rep.at("/solid/maxDeflection").asDouble() > 0);
+        assertTrue(rep.get("freezeThaw").isArray());
+        JsonNode frame = Json.mapper().readTree(out.resolve("frame.json").toFile());
+        assertEquals("phaseframe-structure", frame.get("format").asText());
+        assertEquals(rep.at("/frame/nodes").asInt(), frame.get("nodes").size());
     }
 
     @Test
@@ -121,11 +139,34 @@ class FillCommandTest {
         }
         Path inward = dir.resolve("inward.obj");
         Files.writeString(inward, flipped);
-        Run bad = run("fill", inward.toString(), "--particles", "10", "--gas-steps", "10", "--out", dir.resolve("a").toString());
+        Run bad = run("fill", inward.toString(), "--particles", "10", "--gas-steps", "10", "--liquid-steps", "5", "--solid-steps", "5", "--out", dir.resolve("a").toString());
         assertEquals(2, bad.code());
         assertTrue(bad.err().contains("faces inward"), bad.err());
-        Run ok = run("fill", inward.toString(), "--particles", "10", "--gas-steps", "10", "--repair", "--out", dir.resolve("b").toString());
+        Run ok = run("fill", inward.toString(), "--particles", "30", "--gas-steps", "100", "--liquid-steps", "5", "--solid-steps", "5", "--repair", "--out", dir.resolve("b").toString());
         assertEquals(0, ok.code(), ok.err());
         assertTrue(ok.err().contains("repair: "), ok.err());
+    }
+
+    @Test
+    void scenarioFileRunsTheSameFill(@TempDir Path dir) throws Exception {
+        Path scenario = dir.resolve("s.json");
+        Path vol = Path.of("resources/meshes/bottleneck.obj").toAbsolutePath();
+        Files.writeString(scenario, "{\"volume\": \"" + vol + "\", \"particles\": 200, \"seed\": 9, \"gas-steps\": 500,"
+                + " \"liquid-steps\": 30, \"solid-steps\": 300, \"force-law\": 1, \"out\": \"o\"}");
+        Run r = run("run", scenario.toString());
+        assertEquals(0, r.code(), r.err());
+        Run f = run("fill", vol.toString(), "--particles", "200", "--seed", "9", "--gas-steps", "500", "--liquid-steps", "30",
+                "--solid-steps", "300", "--force-law", "1", "--out", dir.resolve("f").toString());
+        assertEquals(0, f.code(), f.err());
+        assertEquals(Files.readString(dir.resolve("f/particles.csv")), Files.readString(dir.resolve("o/particles.csv")));
+        Files.writeString(scenario, "{\"particles\": 10, \"bogus\": 1}");
+        Run bad = run("run", scenario.toString());
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().contains("unknown setting 'bogus'"), bad.err());
+        assertTrue(bad.err().contains("missing setting 'volume'"), bad.err());
+        Files.writeString(scenario, "{not json");
+        Run broken = run("run", scenario.toString());
+        assertEquals(2, broken.code());
+        assertEquals(1, broken.errLines().size(), broken.err());
     }
 }
