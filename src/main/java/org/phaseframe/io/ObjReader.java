@@ -46,6 +46,32 @@ public final class ObjReader {
 
     /** Parses OBJ text held in {@code bytes}; {@code source} names it in messages. */
     public static PolygonSoup parse(String source, byte[] bytes) throws BadInputException {
+        return parse(source, bytes, false);
+    }
+
+    /**
+     * Reads {@code file} in points mode: as {@link #read}, with the same per-line problems, but
+     * faces are optional (a file of {@code v} lines alone, such as a supports file, is fine); at
+     * least one vertex is required. Faces, if any, are checked and returned as usual.
+     */
+    public static PolygonSoup readPoints(Path file) throws BadInputException {
+        byte[] bytes;
+        try {
+            bytes = Files.readAllBytes(file);
+        } catch (NoSuchFileException e) {
+            throw new BadInputException(file + ": file not found");
+        } catch (IOException e) {
+            throw new BadInputException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        return parse(file.toString(), bytes, true);
+    }
+
+    /** {@link #readPoints} of text held in {@code bytes}. */
+    public static PolygonSoup parsePoints(String source, byte[] bytes) throws BadInputException {
+        return parse(source, bytes, true);
+    }
+
+    private static PolygonSoup parse(String source, byte[] bytes, boolean pointsMode) throws BadInputException {
         for (int i = 0; i < bytes.length; i++) {
             if (bytes[i] == 0) throw new BadInputException(source + ": not a text OBJ file (binary data at byte " + i + ")");
         }
@@ -140,7 +166,9 @@ public final class ObjReader {
             // vt, vn, vp, g, o, s, usemtl, mtllib, l, p and unknown statements: tolerated, ignored.
             if (end == n) break;
         }
-        if (problems.isEmpty()) {
+        if (problems.isEmpty() && pointsMode) {
+            if (vertexLine.size() == 0) problems.addFile(bytes.length == 0 ? "empty file" : "no vertices found ('v' lines)");
+        } else if (problems.isEmpty()) {
             if (vertexLine.size() == 0 && polygonLine.size() == 0) {
                 problems.addFile(bytes.length == 0 ? "empty file" : "no vertices or faces found (not an OBJ volume?)");
             } else if (polygonLine.size() == 0) {

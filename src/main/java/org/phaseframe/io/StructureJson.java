@@ -561,6 +561,11 @@ public final class StructureJson {
 
     /** Writes a structure file (the inverse of {@link #read}); sections by designation. */
     public static void write(Path file, Frame frame, List<LoadCase> cases, List<Combination> combinations) throws IOException {
+        AtomicFiles.write(file, bytes(frame, cases, combinations));
+    }
+
+    /** The bytes {@link #write} writes. */
+    public static byte[] bytes(Frame frame, List<LoadCase> cases, List<Combination> combinations) throws IOException {
         ObjectNode root = MAPPER.createObjectNode();
         root.put("format", FORMAT).put("version", 1);
         root.putObject("units").put("length", "m").put("force", "N").put("mass", "kg");
@@ -624,7 +629,7 @@ public final class StructureJson {
             ObjectNode fs = o.putObject("factors");
             for (Map.Entry<String, Double> e : c.factors().entrySet()) fs.put(e.getKey(), e.getValue());
         }
-        AtomicFiles.write(file, MAPPER.writer(printer()).writeValueAsBytes(root));
+        return MAPPER.writer(printer()).writeValueAsBytes(root);
     }
 
     /** The results document (see {@code docs/structure-format.md}). */
@@ -685,7 +690,12 @@ public final class StructureJson {
 
     /** Writes {@code results.json} atomically. */
     public static void writeResults(Path file, Frame frame, AnalysisResult r) throws IOException {
-        AtomicFiles.write(file, MAPPER.writer(printer()).writeValueAsBytes(results(frame, r)));
+        AtomicFiles.write(file, resultsBytes(frame, r));
+    }
+
+    /** The bytes {@link #writeResults} writes. */
+    public static byte[] resultsBytes(Frame frame, AnalysisResult r) throws IOException {
+        return MAPPER.writer(printer()).writeValueAsBytes(results(frame, r));
     }
 
     /** Parses JSON text (for tests and callers holding a string). */
