@@ -48,8 +48,8 @@ import org.phaseframe.structure.Material;
  * </ul>
  * Units SI (m, N, kg, Pa). Numbers are exact ({@link Numbers#shortest}) where that fits the
  * 20-character fields CalculiX reads; longer ones (17 digits with an exponent, e.g.
- * {@code 3.7319999999999996E-4}) are rounded to the digits that fit, at most 16 (relative error
- * below 5e-15). Stateless, thread-safe.
+ * {@code 3.7319999999999996E-4}) are rounded to the most digits that fit, at least 14 for
+ * magnitudes between 1e-99 and 1e99 (relative error below 5e-14). Stateless, thread-safe.
  */
 public final class InpWriter {
 

@@ -37,8 +37,8 @@ public final class Numbers {
     /**
      * {@link #shortest} when it has at most {@code maxChars} characters, else {@code d} rounded to
      * the most significant digits that fit (for fixed-width readers: CalculiX reads numbers from
-     * 20-character fields). At least 15 digits always fit 20 characters, a relative error below
-     * 5e-15 when rounding is needed.
+     * 20-character fields). In 20 characters at least 14 significant digits fit when the decimal
+     * exponent has at most two digits (relative error below 5e-14), 13 otherwise (5e-13).
      */
     public static String shortest(double d, int maxChars) {
         String s = shortest(d);
