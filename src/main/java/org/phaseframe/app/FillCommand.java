@@ -227,6 +227,7 @@ final class FillCommand implements Main.Command {
         }
         // The frame as a structure: is it stable, and how far does it deflect under self-weight?
         Map<String, Object> an = new LinkedHashMap<>();
+        org.phaseframe.structure.AnalysisResult results = null;
         List<LoadCase> cases = List.of(new LoadCase("G", true, List.of(), List.of()));
         List<Combination> combos = List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
                 new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
@@ -235,9 +236,10 @@ final class FillCommand implements Main.Command {
             an.put("problem", "no supports");
         } else {
             try {
-                org.phaseframe.structure.AnalysisResult r = new org.phaseframe.structure.Analysis(frame, 1).run(cases, List.of());
+                results = new org.phaseframe.structure.Analysis(frame, 1).run(cases, combos);
                 an.put("stable", true);
-                an.put("maxDisplacementSelfWeight", r.cases().get(0).maxDisplacement());
+                an.put("maxDisplacementSelfWeight", results.cases().get(0).maxDisplacement());
+                an.put("maxUtilisationULS", results.maxUtilisation());
             } catch (org.phaseframe.structure.UnstableFrameException e) {
                 an.put("stable", false);
                 an.put("problem", e.getMessage());
@@ -340,7 +342,8 @@ final class FillCommand implements Main.Command {
 
         Files.createDirectories(outDir);
         ParticlesCsv.write(particles, outDir.resolve("particles.csv"), true);
-        FrameOutputs.write(frame, cases, combos, formats, outDir);
+        var written = FrameOutputs.write(frame, FrameAssembler.surfaceMembers(frame), results, cases, combos, formats, outDir);
+        for (String note : written.notes()) err.println("fill: " + note);
         AtomicFiles.write(outDir.resolve("report.json"), Json.bytes(report));
         out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + sim.frame().memberCount()
                 + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness()) + " out=" + outDir);

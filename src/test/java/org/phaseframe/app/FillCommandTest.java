@@ -169,4 +169,40 @@ class FillCommandTest {
         assertEquals(2, broken.code());
         assertEquals(1, broken.errLines().size(), broken.err());
     }
+
+    @Test
+    void formatsAndSupportsFile(@TempDir Path dir) throws Exception {
+        Path supports = dir.resolve("supports.obj");
+        // Two support points on the bottom face of box A and one on box B (z = 0 is the bottom).
+        Files.writeString(supports, "v 0.2 0.2 0\nv 0.8 0.7 0\nv 2.3 0.5 0\n");
+        Path out = dir.resolve("o");
+        Run r = run("fill", "resources/meshes/bottleneck.obj", "--particles", "200", "--seed", "2", "--gas-steps", "800",
+                "--liquid-steps", "50", "--solid-steps", "2000", "--supports", supports.toString(), "--formats", "dxf,obj,csv,inp",
+                "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        for (String f : List.of("frame.json", "frame.dxf", "frame.obj", "frame-nodes.csv", "frame-members.csv", "frame.inp")) {
+            assertTrue(Files.exists(out.resolve(f)), f);
+        }
+        JsonNode rep = Json.mapper().readTree(out.resolve("report.json").toFile());
+        assertEquals(3, rep.get("supports").asInt());
+        assertEquals(3, rep.get("fixed").asInt());
+        // Supports are restored to their exact positions in the frame.
+        JsonNode frame = Json.mapper().readTree(out.resolve("frame.json").toFile());
+        int exact = 0;
+        for (JsonNode n : frame.get("nodes")) {
+            if (n.get("support").get(0).asBoolean()) {
+                assertEquals(0.0, n.get("position").get(2).asDouble(), 0.0);
+                exact++;
+            }
+        }
+        assertEquals(3, exact);
+        Run bad = run("fill", "resources/meshes/bottleneck.obj", "--particles", "20", "--formats", "dxf,pdf", "--out", dir.resolve("x").toString());
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().contains("unknown export format 'pdf'"), bad.err());
+        Files.writeString(supports, "v 9 9 9\n");
+        Run outside = run("fill", "resources/meshes/bottleneck.obj", "--particles", "20", "--supports", supports.toString(), "--out", dir.resolve("y").toString());
+        assertEquals(2, outside.code());
+        assertTrue(outside.err().contains("lies outside the volume"), outside.err());
+        assertFalse(Files.exists(dir.resolve("x")) || Files.exists(dir.resolve("y")));
+    }
 }
