@@ -75,7 +75,7 @@ public final class Simulation {
     private final double[] closest = new double[3];
     private long crossingTests;
     private double[] odometer = new double[0];
-    private final CrossingCache crossingCache = new CrossingCache(1 << 18);
+    private CrossingCache crossingCache = new CrossingCache(1 << 16);
 
     /** Travel (in spacings) of a pair's two particles after which its cached outside length is recomputed. */
     static final double CROSSING_STALENESS = 0.05;
@@ -372,7 +372,8 @@ public final class Simulation {
         if (extra > 0) refreshSurfaceDistances();
         if (odometer.length < n) {
             odometer = new double[n + n / 4];
-            crossingCache.clear();
+            // About 40 k-step pairs per particle; room for all of them at under 3/4 load.
+            crossingCache = new CrossingCache(Integer.highestOneBit(Math.max(1, 64 * odometer.length)) * 2);
         }
         double[] sd = surfaceDistance, sl = slack, od = odometer;
         double staleness = CROSSING_STALENESS * ell;
