@@ -17,6 +17,9 @@
     <junit.version>5.10.2</junit.version>
     <jmh.version>1.37</jmh.version>
     <jackson.version>2.17.2</jackson.version>
+    <processing.version>4.5.7</processing.version>
+    <jogl.version>2.6.0</jogl.version>
+    <javafx.version>21.0.12</javafx.version>
   </properties>
 
   <dependencies>
@@ -24,6 +27,28 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
       <version>${jackson.version}</version>
+    </dependency>
+
+    <!-- Desktop GUI (org.phaseframe.ui only; ArchitectureTest keeps the engine free of these). -->
+    <dependency>
+      <groupId>org.processing</groupId>
+      <artifactId>core</artifactId>
+      <version>${processing.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.jogamp.jogl</groupId>
+      <artifactId>jogl-all-main</artifactId>
+      <version>${jogl.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.jogamp.gluegen</groupId>
+      <artifactId>gluegen-rt-main</artifactId>
+      <version>${jogl.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.openjfx</groupId>
+      <artifactId>javafx-controls</artifactId>
+      <version>${javafx.version}</version>
     </dependency>
 
     <dependency>

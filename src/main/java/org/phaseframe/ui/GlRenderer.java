@@ -1,0 +1,507 @@
+package org.phaseframe.ui;
+
+import com.jogamp.common.nio.Buffers;
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2;
+import java.nio.FloatBuffer;
+import java.nio.IntBuffer;
+import org.phaseframe.sim.Emitter;
+
+/**
+ * Draws a {@link Snapshot} with raw OpenGL buffers (VBOs for positions, colours and sizes; index
+ * buffers for the DT edges), one small GLSL 1.20 program for points and lines. Buffers are uploaded
+ * only when the snapshot's arrays changed (they are shared between snapshots when unchanged).
+ * Measured on software OpenGL about twice as fast as Processing's own line drawing.
+ *
+ * <p>What it draws (thesis figures): the volume translucent, faces tinted once hit (face-hit test);
+ * face bounce directions; particles (free white, fixed in liquid green, supports magenta, selected
+ * yellow); fading traces of the last positions (Figure 21); DT edges — frame members, hidden
+ * boundary-crossing edges, edges of rejected tetrahedra; the solid's members red in tension and blue
+ * in compression, thickness and node size by strain (Figure 25); the emitter cube (yellow).
+ *
+ * <p>Must be used on the GL thread only (Processing's animation thread). Not thread-safe.
+ */
+final class GlRenderer {
+
+    private static final String VERTEX = """
+            #version 120
+            uniform mat4 uMvp;
+            attribute vec3 aPos;
+            attribute vec4 aColor;
+            attribute float aSize;
+            varying vec4 vColor;
+            void main() {
+                gl_Position = uMvp * vec4(aPos, 1.0);
+                vColor = aColor;
+                gl_PointSize = aSize;
+            }
+            """;
+    private static final String FRAGMENT = """
+            #version 120
+            uniform int uRound;
+            varying vec4 vColor;
+            void main() {
+                if (uRound == 1) {
+                    vec2 c = gl_PointCoord - vec2(0.5);
+                    if (dot(c, c) > 0.25) discard;
+                }
+                gl_FragColor = vColor;
+            }
+            """;
+    private static final int A_POS = 0, A_COLOR = 1, A_SIZE = 2;
+    private static final int TRACE_PARTICLES = 400;
+    static final int TRACE_LENGTH = 100;
+    private static final float[] WIDTHS = {1f, 2f, 3.5f, 5f};
+
+    private int program, uMvp, uRound, vao;
+    private final int[] ids = new int[16];
+    private int posVbo, colVbo, sizeVbo, membersIbo, hiddenIbo, othersIbo, selIbo, springVbo, volVbo, volColVbo, normVbo, emitVbo, traceVbo;
+    private boolean ready;
+
+    // what is on the GPU
+    private long uploadedSerial = -1;
+    private int[] upMembers, upHidden, upOthers;
+    private VolumeModel upVolume;
+    private int upFacesHit = -1;
+    private int volumeVertices, normalVertices;
+    private final int[] springRange = new int[WIDTHS.length + 1];
+    private int selCount;
+    private float upPointSize = -1;
+    private int[] upSelection;
+
+    private FloatBuffer fbuf = Buffers.newDirectFloatBuffer(1 << 16);
+    private IntBuffer ibuf = Buffers.newDirectIntBuffer(1 << 16);
+
+    // traces: ring of positions of the first particles
+    private float[][] trace = new float[TRACE_LENGTH][];
+    private int traceHead, traceFill, traceGeneration = Integer.MIN_VALUE;
+    private long traceSerial = -1;
+    private VolumeModel traceVolume;
+
+    /** Compiles the program and creates the buffers; call once with a current context. */
+    void init(GL2 gl) {
+        program = gl.glCreateProgram();
+        int vs = shader(gl, GL2.GL_VERTEX_SHADER, VERTEX), fs = shader(gl, GL2.GL_FRAGMENT_SHADER, FRAGMENT);
+        gl.glAttachShader(program, vs);
+        gl.glAttachShader(program, fs);
+        gl.glBindAttribLocation(program, A_POS, "aPos");
+        gl.glBindAttribLocation(program, A_COLOR, "aColor");
+        gl.glBindAttribLocation(program, A_SIZE, "aSize");
+        gl.glLinkProgram(program);
+        int[] ok = new int[1];
+        gl.glGetProgramiv(program, GL2.GL_LINK_STATUS, ok, 0);
+        if (ok[0] == 0) throw new IllegalStateException("viewport shader did not link: " + programLog(gl));
+        uMvp = gl.glGetUniformLocation(program, "uMvp");
+        uRound = gl.glGetUniformLocation(program, "uRound");
+        gl.glGenBuffers(ids.length, ids, 0);
+        int k = 0;
+        posVbo = ids[k++];
+        colVbo = ids[k++];
+        sizeVbo = ids[k++];
+        membersIbo = ids[k++];
+        hiddenIbo = ids[k++];
+        othersIbo = ids[k++];
+        selIbo = ids[k++];
+        springVbo = ids[k++];
+        volVbo = ids[k++];
+        volColVbo = ids[k++];
+        normVbo = ids[k++];
+        emitVbo = ids[k++];
+        traceVbo = ids[k++];
+        int[] v = new int[1];
+        gl.glGenVertexArrays(1, v, 0);
+        vao = v[0];
+        ready = true;
+    }
+
+    /** Draws one frame of {@code s} (may be null) seen by {@code cam}. */
+    void draw(GL2 gl, Snapshot s, Camera cam, ViewOptions o, Selection sel, Emitter emitterOverride, int width, int height) {
+        if (!ready) init(gl);
+        int[] prevVao = new int[1];
+        gl.glGetIntegerv(GL2.GL_VERTEX_ARRAY_BINDING, prevVao, 0);
+        gl.glBindVertexArray(vao);
+        gl.glViewport(0, 0, width, height);
+        gl.glClearColor(0.11f, 0.12f, 0.14f, 1f);
+        gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
+        gl.glEnable(GL.GL_DEPTH_TEST);
+        gl.glDepthFunc(GL.GL_LEQUAL);
+        gl.glDepthMask(true);
+        gl.glDisable(GL.GL_CULL_FACE);
+        gl.glEnable(GL2.GL_VERTEX_PROGRAM_POINT_SIZE);
+        gl.glEnable(GL2.GL_POINT_SPRITE);
+        gl.glDisable(GL.GL_BLEND);
+        gl.glUseProgram(program);
+        gl.glUniformMatrix4fv(uMvp, 1, false, cam.matrix(), 0);
+        gl.glUniform1i(uRound, 0);
+        if (s != null && s.volume() != null) {
+            upload(gl, s, o, sel);
+            drawScene(gl, s, o, emitterOverride != null ? emitterOverride : s.emitter());
+        }
+        gl.glDisableVertexAttribArray(A_POS);
+        gl.glDisableVertexAttribArray(A_COLOR);
+        gl.glDisableVertexAttribArray(A_SIZE);
+        gl.glBindBuffer(GL.GL_ARRAY_BUFFER, 0);
+        gl.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, 0);
+        gl.glUseProgram(0);
+        gl.glBindVertexArray(prevVao[0]);
+        gl.glLineWidth(1f);
+        gl.glDisable(GL.GL_BLEND);
+        gl.glDepthMask(true);
+    }
+
+    /** Edges drawn in the last frame (members + hidden + others, or springs). */
+    int edgesDrawn(Snapshot s, ViewOptions o) {
+        if (s == null) return 0;
+        if (s.springs().length > 0) return s.springs().length / 2;
+        return (o.members ? s.members().length / 2 : 0) + (o.hidden ? s.hidden().length / 2 : 0) + (o.others ? s.others().length / 2 : 0);
+    }
+
+    // ------------------------------------------------------------------ uploads
+
+    private void upload(GL2 gl, Snapshot s, ViewOptions o, Selection sel) {
+        if (s.volume() != upVolume) uploadVolume(gl, s.volume());
+        if (s.facesHitCount() != upFacesHit) uploadFaceColours(gl, s);
+        if (s.serial() != uploadedSerial || o.pointSize != upPointSize) {
+            uploadedSerial = s.serial();
+            upPointSize = o.pointSize;
+            int n = s.n();
+            floats(gl, posVbo, s.xyz(), 3 * n);
+            float[] col = new float[4 * n], size = new float[n];
+            float[] ns = s.nodeStrain();
+            float maxNs = 0;
+            if (ns != null) for (int i = 0; i < n; i++) maxNs = Math.max(maxNs, ns[i]);
+            for (int i = 0; i < n; i++) {
+                byte k = s.kind()[i];
+                float r = 0.93f, g = 0.93f, b = 0.95f, base = o.pointSize;
+                if (k == Snapshot.FIXED) { r = 0.2f; g = 0.9f; b = 0.3f; base += 2; }
+                if (k == Snapshot.SUPPORT) { r = 1f; g = 0.25f; b = 0.95f; base += 3; }
+                col[4 * i] = r;
+                col[4 * i + 1] = g;
+                col[4 * i + 2] = b;
+                col[4 * i + 3] = 1;
+                size[i] = ns != null && maxNs > 0 ? base + 10f * ns[i] / maxNs : base;
+            }
+            floats(gl, colVbo, col, col.length);
+            floats(gl, sizeVbo, size, n);
+            if (s.members() != upMembers) ints(gl, membersIbo, upMembers = s.members());
+            if (s.hidden() != upHidden) ints(gl, hiddenIbo, upHidden = s.hidden());
+            if (s.others() != upOthers) ints(gl, othersIbo, upOthers = s.others());
+            if (s.springs().length > 0) uploadSprings(gl, s);
+            recordTrace(s);
+        }
+        int[] selected = sel.indices(s.generation(), s.n());
+        if (selected != upSelection) {
+            upSelection = selected;
+            selCount = selected.length;
+            ints(gl, selIbo, selected);
+        }
+    }
+
+    private void uploadVolume(GL2 gl, VolumeModel v) {
+        upVolume = v;
+        upFacesHit = -1;
+        double[] xyz = v.mesh().xyz();
+        int[] t = v.mesh().triangles();
+        int f = v.mesh().faceCount();
+        float[] pos = new float[9 * f];
+        for (int k = 0; k < 3 * f; k++) {
+            pos[3 * k] = (float) xyz[3 * t[k]];
+            pos[3 * k + 1] = (float) xyz[3 * t[k] + 1];
+            pos[3 * k + 2] = (float) xyz[3 * t[k] + 2];
+        }
+        floats(gl, volVbo, pos, pos.length);
+        volumeVertices = 3 * f;
+        // bounce directions: a short line from each face centroid along its normal
+        double len = 0.03 * v.bounds().diagonal();
+        float[] nl = new float[6 * f];
+        double[] nrm = v.normals();
+        for (int k = 0; k < f; k++) {
+            double cx = 0, cy = 0, cz = 0;
+            for (int c = 0; c < 3; c++) {
+                cx += xyz[3 * t[3 * k + c]];
+                cy += xyz[3 * t[3 * k + c] + 1];
+                cz += xyz[3 * t[3 * k + c] + 2];
+            }
+            cx /= 3;
+            cy /= 3;
+            cz /= 3;
+            nl[6 * k] = (float) cx;
+            nl[6 * k + 1] = (float) cy;
+            nl[6 * k + 2] = (float) cz;
+            nl[6 * k + 3] = (float) (cx + len * nrm[3 * k]);
+            nl[6 * k + 4] = (float) (cy + len * nrm[3 * k + 1]);
+            nl[6 * k + 5] = (float) (cz + len * nrm[3 * k + 2]);
+        }
+        floats(gl, normVbo, nl, nl.length);
+        normalVertices = 2 * f;
+    }
+
+    private void uploadFaceColours(GL2 gl, Snapshot s) {
+        upFacesHit = s.facesHitCount();
+        VolumeModel v = s.volume();
+        int f = v.mesh().faceCount();
+        double[] nrm = v.normals();
+        boolean[] hit = s.facesHit();
+        float[] col = new float[12 * f];
+        // fixed light from above-front; two-sided
+        double lx = 0.36, ly = -0.48, lz = 0.8;
+        for (int k = 0; k < f; k++) {
+            double d = Math.abs(nrm[3 * k] * lx + nrm[3 * k + 1] * ly + nrm[3 * k + 2] * lz);
+            float shade = (float) (0.45 + 0.55 * d);
+            boolean h = hit.length > k && hit[k];
+            float r = h ? 0.35f : 0.55f, g = h ? 0.75f : 0.62f, b = h ? 0.95f : 0.75f, a = h ? 0.16f : 0.12f;
+            for (int c = 0; c < 3; c++) {
+                col[12 * k + 4 * c] = r * shade;
+                col[12 * k + 4 * c + 1] = g * shade;
+                col[12 * k + 4 * c + 2] = b * shade;
+                col[12 * k + 4 * c + 3] = a;
+            }
+        }
+        floats(gl, volColVbo, col, col.length);
+    }
+
+    private void uploadSprings(GL2 gl, Snapshot s) {
+        int[] sp = s.springs();
+        float[] st = s.strain();
+        float[] xyz = s.xyz();
+        int m = st.length;
+        float max = 0;
+        for (int k = 0; k < m; k++) max = Math.max(max, Math.abs(st[k]));
+        int nb = WIDTHS.length;
+        int[] bucket = new int[m];
+        int[] count = new int[nb];
+        for (int k = 0; k < m; k++) {
+            float t = max > 0 ? Math.abs(st[k]) / max : 0;
+            int b = Math.min(nb - 1, (int) (t * nb));
+            bucket[k] = b;
+            count[b]++;
+        }
+        springRange[0] = 0;
+        for (int b = 0; b < nb; b++) springRange[b + 1] = springRange[b] + 2 * count[b];
+        int[] at = springRange.clone();
+        float[] v = new float[14 * m];
+        for (int k = 0; k < m; k++) {
+            float t = max > 0 ? Math.abs(st[k]) / max : 0;
+            float w = 0.3f + 0.7f * (float) Math.sqrt(t);
+            float r, g, b;
+            if (st[k] >= 0) { r = 0.55f + 0.45f * w; g = 0.55f * (1 - w) + 0.12f * w; b = 0.55f * (1 - w) + 0.1f * w; }
+            else { r = 0.55f * (1 - w) + 0.12f * w; g = 0.55f * (1 - w) + 0.35f * w; b = 0.55f + 0.45f * w; }
+            for (int e = 0; e < 2; e++) {
+                int vi = at[bucket[k]]++;
+                int p = sp[2 * k + e];
+                v[7 * vi] = xyz[3 * p];
+                v[7 * vi + 1] = xyz[3 * p + 1];
+                v[7 * vi + 2] = xyz[3 * p + 2];
+                v[7 * vi + 3] = r;
+                v[7 * vi + 4] = g;
+                v[7 * vi + 5] = b;
+                v[7 * vi + 6] = 1;
+            }
+        }
+        floats(gl, springVbo, v, v.length);
+    }
+
+    private void recordTrace(Snapshot s) {
+        if (s.generation() != traceGeneration || s.volume() != traceVolume) {
+            traceGeneration = s.generation();
+            traceVolume = s.volume();
+            traceFill = 0;
+            traceHead = 0;
+        }
+        if (s.serial() == traceSerial) return;
+        traceSerial = s.serial();
+        int t = Math.min(TRACE_PARTICLES, s.n());
+        float[] slot = trace[traceHead];
+        if (slot == null || slot.length != 3 * t) slot = trace[traceHead] = new float[3 * t];
+        System.arraycopy(s.xyz(), 0, slot, 0, 3 * t);
+        traceHead = (traceHead + 1) % TRACE_LENGTH;
+        traceFill = Math.min(TRACE_LENGTH, traceFill + 1);
+    }
+
+    // ------------------------------------------------------------------ drawing
+
+    private void drawScene(GL2 gl, Snapshot s, ViewOptions o, Emitter emitter) {
+        int n = s.n();
+        boolean solid = s.springs().length > 0;
+        if (solid) {
+            bindInterleaved(gl, springVbo);
+            for (int b = 0; b < WIDTHS.length; b++) {
+                int c = springRange[b + 1] - springRange[b];
+                if (c == 0) continue;
+                gl.glLineWidth(WIDTHS[b]);
+                gl.glDrawArrays(GL.GL_LINES, springRange[b], c);
+            }
+            gl.glLineWidth(1f);
+        } else if (n > 0) {
+            bindPositions(gl, posVbo);
+            if (o.others) drawIndexed(gl, othersIbo, upOthers.length, 0.38f, 0.40f, 0.45f, 1f);
+            if (o.hidden) drawIndexed(gl, hiddenIbo, upHidden.length, 0.85f, 0.45f, 0.15f, 1f);
+            if (o.members) drawIndexed(gl, membersIbo, upMembers.length, 0.55f, 0.78f, 1f, 1f);
+        }
+        if (o.particles && n > 0) {
+            bindPositions(gl, posVbo);
+            gl.glBindBuffer(GL.GL_ARRAY_BUFFER, colVbo);
+            gl.glEnableVertexAttribArray(A_COLOR);
+            gl.glVertexAttribPointer(A_COLOR, 4, GL.GL_FLOAT, false, 0, 0);
+            gl.glBindBuffer(GL.GL_ARRAY_BUFFER, sizeVbo);
+            gl.glEnableVertexAttribArray(A_SIZE);
+            gl.glVertexAttribPointer(A_SIZE, 1, GL.GL_FLOAT, false, 0, 0);
+            gl.glUniform1i(uRound, 1);
+            gl.glDrawArrays(GL.GL_POINTS, 0, n);
+            gl.glDisableVertexAttribArray(A_SIZE);
+            gl.glDisableVertexAttribArray(A_COLOR);
+            if (selCount > 0) {
+                gl.glVertexAttrib1f(A_SIZE, o.pointSize + 7);
+                gl.glVertexAttrib4f(A_COLOR, 1f, 0.9f, 0.1f, 1f);
+                gl.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, selIbo);
+                gl.glDrawElements(GL.GL_POINTS, selCount, GL.GL_UNSIGNED_INT, 0);
+            }
+            gl.glUniform1i(uRound, 0);
+        }
+        if (o.traces && traceFill > 1) drawTraces(gl);
+        if (o.emitter && emitter != null) drawEmitter(gl, emitter);
+        if (o.normals) {
+            bindPositions(gl, normVbo);
+            gl.glVertexAttrib4f(A_COLOR, 1f, 0.85f, 0.3f, 1f);
+            gl.glDrawArrays(GL.GL_LINES, 0, normalVertices);
+        }
+        if (o.volume) {
+            gl.glEnable(GL.GL_BLEND);
+            gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
+            gl.glDepthMask(false);
+            bindPositions(gl, volVbo);
+            gl.glBindBuffer(GL.GL_ARRAY_BUFFER, volColVbo);
+            gl.glEnableVertexAttribArray(A_COLOR);
+            gl.glVertexAttribPointer(A_COLOR, 4, GL.GL_FLOAT, false, 0, 0);
+            gl.glDrawArrays(GL.GL_TRIANGLES, 0, volumeVertices);
+            gl.glDisableVertexAttribArray(A_COLOR);
+            gl.glDepthMask(true);
+            gl.glDisable(GL.GL_BLEND);
+        }
+    }
+
+    private void drawTraces(GL2 gl) {
+        int t = Integer.MAX_VALUE;
+        for (int a = 0; a < traceFill; a++) t = Math.min(t, trace[(traceHead - traceFill + a + TRACE_LENGTH) % TRACE_LENGTH].length / 3);
+        if (t == 0) return;
+        int len = traceFill;
+        float[] v = new float[7 * t * len];
+        for (int i = 0; i < t; i++) {
+            for (int a = 0; a < len; a++) {
+                float[] slot = trace[(traceHead - len + a + TRACE_LENGTH) % TRACE_LENGTH];
+                int q = 7 * (i * len + a);
+                v[q] = slot[3 * i];
+                v[q + 1] = slot[3 * i + 1];
+                v[q + 2] = slot[3 * i + 2];
+                v[q + 3] = 1f;
+                v[q + 4] = 0.75f;
+                v[q + 5] = 0.3f;
+                v[q + 6] = 0.85f * (a + 1) / len;
+            }
+        }
+        floats(gl, traceVbo, v, v.length);
+        bindInterleaved(gl, traceVbo);
+        gl.glEnable(GL.GL_BLEND);
+        gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
+        for (int i = 0; i < t; i++) gl.glDrawArrays(GL.GL_LINE_STRIP, i * len, len);
+        gl.glDisable(GL.GL_BLEND);
+        gl.glDisableVertexAttribArray(A_COLOR);
+    }
+
+    private void drawEmitter(GL2 gl, Emitter e) {
+        float h = (float) (e.size() / 2);
+        float cx = (float) e.cx(), cy = (float) e.cy(), cz = (float) e.cz();
+        float[] v = new float[72];
+        int k = 0;
+        for (int a = 0; a < 3; a++) {
+            for (int s1 = -1; s1 <= 1; s1 += 2) {
+                for (int s2 = -1; s2 <= 1; s2 += 2) {
+                    for (int end = -1; end <= 1; end += 2) {
+                        float[] p = new float[3];
+                        p[a] = end * h;
+                        p[(a + 1) % 3] = s1 * h;
+                        p[(a + 2) % 3] = s2 * h;
+                        v[k++] = cx + p[0];
+                        v[k++] = cy + p[1];
+                        v[k++] = cz + p[2];
+                    }
+                }
+            }
+        }
+        floats(gl, emitVbo, v, v.length);
+        bindPositions(gl, emitVbo);
+        gl.glVertexAttrib4f(A_COLOR, 1f, 0.9f, 0.1f, 1f);
+        gl.glLineWidth(2f);
+        gl.glDrawArrays(GL.GL_LINES, 0, 24);
+        gl.glLineWidth(1f);
+    }
+
+    private void drawIndexed(GL2 gl, int ibo, int count, float r, float g, float b, float a) {
+        if (count == 0) return;
+        gl.glVertexAttrib4f(A_COLOR, r, g, b, a);
+        gl.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, ibo);
+        gl.glDrawElements(GL.GL_LINES, count, GL.GL_UNSIGNED_INT, 0);
+    }
+
+    private void bindPositions(GL2 gl, int vbo) {
+        gl.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo);
+        gl.glEnableVertexAttribArray(A_POS);
+        gl.glVertexAttribPointer(A_POS, 3, GL.GL_FLOAT, false, 0, 0);
+        gl.glDisableVertexAttribArray(A_COLOR);
+        gl.glDisableVertexAttribArray(A_SIZE);
+        gl.glVertexAttrib1f(A_SIZE, 1f);
+    }
+
+    private void bindInterleaved(GL2 gl, int vbo) {
+        gl.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo);
+        gl.glEnableVertexAttribArray(A_POS);
+        gl.glVertexAttribPointer(A_POS, 3, GL.GL_FLOAT, false, 28, 0);
+        gl.glEnableVertexAttribArray(A_COLOR);
+        gl.glVertexAttribPointer(A_COLOR, 4, GL.GL_FLOAT, false, 28, 12);
+        gl.glDisableVertexAttribArray(A_SIZE);
+        gl.glVertexAttrib1f(A_SIZE, 1f);
+    }
+
+    private void floats(GL2 gl, int vbo, float[] data, int count) {
+        if (fbuf.capacity() < count) fbuf = Buffers.newDirectFloatBuffer(Math.max(count, 2 * fbuf.capacity()));
+        fbuf.clear();
+        fbuf.put(data, 0, count);
+        fbuf.flip();
+        gl.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo);
+        gl.glBufferData(GL.GL_ARRAY_BUFFER, (long) Math.max(1, count) * Float.BYTES, count == 0 ? null : fbuf, GL2.GL_STREAM_DRAW);
+    }
+
+    private void ints(GL2 gl, int ibo, int[] data) {
+        int count = data.length;
+        if (ibuf.capacity() < count) ibuf = Buffers.newDirectIntBuffer(Math.max(count, 2 * ibuf.capacity()));
+        ibuf.clear();
+        ibuf.put(data, 0, count);
+        ibuf.flip();
+        gl.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, ibo);
+        gl.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, (long) Math.max(1, count) * Integer.BYTES, count == 0 ? null : ibuf, GL2.GL_STREAM_DRAW);
+    }
+
+    private static int shader(GL2 gl, int type, String src) {
+        int sh = gl.glCreateShader(type);
+        gl.glShaderSource(sh, 1, new String[] {src}, null, 0);
+        gl.glCompileShader(sh);
+        int[] ok = new int[1];
+        gl.glGetShaderiv(sh, GL2.GL_COMPILE_STATUS, ok, 0);
+        if (ok[0] == 0) {
+            int[] len = new int[1];
+            gl.glGetShaderiv(sh, GL2.GL_INFO_LOG_LENGTH, len, 0);
+            byte[] log = new byte[Math.max(1, len[0])];
+            gl.glGetShaderInfoLog(sh, log.length, null, 0, log, 0);
+            throw new IllegalStateException("viewport shader did not compile: " + new String(log).trim());
+        }
+        return sh;
+    }
+
+    private String programLog(GL2 gl) {
+        int[] len = new int[1];
+        gl.glGetProgramiv(program, GL2.GL_INFO_LOG_LENGTH, len, 0);
+        byte[] log = new byte[Math.max(1, len[0])];
+        gl.glGetProgramInfoLog(program, log.length, null, 0, log, 0);
+        return new String(log).trim();
+    }
+}

@@ -1,0 +1,392 @@
+package org.phaseframe.ui;
+
+import com.jogamp.newt.javafx.NewtCanvasJFX;
+import com.jogamp.newt.opengl.GLWindow;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CompletableFuture;
+import java.util.function.Consumer;
+import javafx.animation.AnimationTimer;
+import javafx.application.Platform;
+import javafx.concurrent.Task;
+import javafx.geometry.Bounds;
+import javafx.geometry.Insets;
+import javafx.scene.Scene;
+import javafx.scene.control.Alert;
+import javafx.scene.control.Button;
+import javafx.scene.control.ButtonBar;
+import javafx.scene.control.ButtonType;
+import javafx.scene.control.Label;
+import javafx.scene.control.Menu;
+import javafx.scene.control.MenuBar;
+import javafx.scene.control.MenuItem;
+import javafx.scene.control.ProgressBar;
+import javafx.scene.control.ScrollPane;
+import javafx.scene.control.SeparatorMenuItem;
+import javafx.scene.control.TextArea;
+import javafx.scene.image.PixelFormat;
+import javafx.scene.image.WritableImage;
+import javafx.scene.layout.BorderPane;
+import javafx.scene.layout.HBox;
+import javafx.scene.layout.Pane;
+import javafx.scene.layout.VBox;
+import javafx.stage.FileChooser;
+import javafx.stage.Modality;
+import javafx.stage.Stage;
+import javax.imageio.ImageIO;
+import org.phaseframe.io.BadInputException;
+import processing.core.PApplet;
+
+/**
+ * The application window: menu bar (import volume and supports, export, screenshot), the
+ * viewport embedded through {@link NewtCanvasJFX} (or in its own window in two-window mode), the
+ * control panel, live charts and the status bar. Long operations (reading and checking a volume)
+ * run on a background thread with a progress dialog and a cancel button; the FX thread never
+ * blocks. FX thread only, except where noted.
+ */
+final class MainWindow {
+
+    private final Stage stage;
+    private final AppOptions options;
+    private final SimDriver driver;
+    private final ViewOptions view = new ViewOptions();
+    private final Selection selection = new Selection();
+    private final Viewport viewport;
+    private final ControlPanel panel;
+    private final Charts charts = new Charts();
+    private final Label status = new Label("starting…");
+    private final Pane holder = new Pane();
+    private Consumer<String> startFailure = m -> {};
+    private NewtCanvasJFX canvas;
+    private volatile double maxPulseGapMs;
+    private long lastPulse;
+    private long lastStatus;
+    private final MenuItem dxfItem = new MenuItem("Frame (DXF)…");
+
+    private MainWindow(Stage stage, AppOptions options) {
+        this.stage = stage;
+        this.options = options;
+        this.driver = new SimDriver(options.seed());
+        this.viewport = new Viewport(driver, view, selection, options.viewportW(), options.viewportH(), options.logFps());
+        this.panel = new ControlPanel(driver, view, selection, this::chooseSupports);
+    }
+
+    /** Builds and shows the window, starts the simulation thread and the viewport, and loads the start volume. */
+    static MainWindow open(Stage stage, AppOptions options) {
+        MainWindow w = new MainWindow(stage, options);
+        w.build();
+        return w;
+    }
+
+    /** Called (on the FX thread) if the viewport cannot be started. */
+    void onStartFailure(Consumer<String> c) { startFailure = c; }
+
+    SimDriver driver() { return driver; }
+
+    ControlPanel panel() { return panel; }
+
+    Viewport viewport() { return viewport; }
+
+    ViewOptions view() { return view; }
+
+    Selection selection() { return selection; }
+
+    Stage stage() { return stage; }
+
+    /** Longest gap between two JavaFX pulses seen so far (ms): how long the FX thread was ever busy. */
+    double maxPulseGapMs() { return maxPulseGapMs; }
+
+    void close() {
+        driver.stop();
+        if (canvas != null) canvas.destroy();
+    }
+
+    private void build() {
+        driver.start();
+        BorderPane root = new BorderPane();
+        root.setTop(menus());
+        ScrollPane side = new ScrollPane(panel);
+        side.setFitToWidth(true);
+        side.setPrefWidth(380);
+        side.setHbarPolicy(ScrollPane.ScrollBarPolicy.NEVER);
+        HBox bar = new HBox(status);
+        bar.setPadding(new Insets(3, 8, 3, 8));
+        status.setStyle("-fx-font-family: monospace; -fx-font-size: 11px;");
+        VBox bottom = new VBox(charts, bar);
+        if (options.twoWindows()) {
+            root.setCenter(side);
+            root.setBottom(bottom);
+            stage.setScene(new Scene(root, 1100, 760));
+        } else {
+            holder.setPrefSize(options.viewportW(), options.viewportH());
+            holder.setMinSize(200, 200);
+            holder.setStyle("-fx-background-color: #1c1f24;");
+            root.setCenter(holder);
+            root.setRight(side);
+            root.setBottom(bottom);
+            // Size the scene from the viewport, not from the (tall) panel, which scrolls.
+            side.setPrefViewportHeight(options.viewportH());
+            stage.setScene(new Scene(root, options.viewportW() + 380, options.viewportH() + 250));
+        }
+        stage.setTitle("Phaseframe");
+        stage.show();
+        PApplet.runSketch(new String[] {"Phaseframe"}, viewport);
+        Thread waiter = new Thread(this::awaitViewport, "phaseframe-viewport-start");
+        waiter.setDaemon(true);
+        waiter.start();
+        new AnimationTimer() {
+            @Override
+            public void handle(long now) { pulse(now); }
+        }.start();
+        loadStartVolume();
+    }
+
+    private void awaitViewport() {
+        long deadline = System.nanoTime() + 30_000_000_000L;
+        while (!viewport.started() && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(50);
+            } catch (InterruptedException e) {
+                return;
+            }
+        }
+        if (!viewport.started()) {
+            Platform.runLater(() -> startFailure.accept("the OpenGL viewport did not start within 30 s"));
+            return;
+        }
+        if (options.twoWindows()) return;
+        Platform.runLater(() -> {
+            GLWindow w = (GLWindow) viewport.getSurface().getNative();
+            canvas = new NewtCanvasJFX(w);
+            canvas.widthProperty().bind(holder.widthProperty());
+            canvas.heightProperty().bind(holder.heightProperty());
+            holder.getChildren().add(canvas);
+        });
+    }
+
+    private void pulse(long now) {
+        if (lastPulse != 0) maxPulseGapMs = Math.max(maxPulseGapMs, (now - lastPulse) * 1e-6);
+        lastPulse = now;
+        if (now - lastStatus < 200_000_000L) return;
+        lastStatus = now;
+        Snapshot s = driver.latest();
+        panel.sync(s);
+        charts.poll(driver, s);
+        if (s == null) return;
+        Snapshot.Stats t = s.stats();
+        int fixed = 0;
+        for (byte k : s.kind()) if (k != Snapshot.FREE) fixed++;
+        status.setText(String.format(Locale.ROOT,
+                "%s%s | particles %d (fixed %d) | tetrahedra %d | edges %d | steps %d | steps/s %.1f | frames/s %.1f | faces hit %.0f%% | spacing %.3g m%s%s",
+                t.state(), t.running() ? "" : " (paused)", s.n(), fixed, s.springs().length > 0 ? 0 : t.tetrahedra(),
+                viewport.edgesDrawn(), t.steps(), t.stepsPerSecond(), viewport.fps(), 100 * t.facesHitFraction(), t.spacing(),
+                t.freezeThawLeft() > 0 ? " | freeze-thaw " + (t.freezeThawDone() + 1) + "/" + (t.freezeThawDone() + t.freezeThawLeft()) : "",
+                t.message().isEmpty() ? "" : " | " + t.message()));
+        panel.pause.setText(t.running() ? "Pause" : "Resume");
+    }
+
+    // ------------------------------------------------------------------ menus
+
+    private MenuBar menus() {
+        MenuItem importVolume = new MenuItem("Import volume…");
+        importVolume.setOnAction(e -> {
+            Path f = choose("Import volume", false, "OBJ mesh", "*.obj");
+            if (f != null) importVolume(f, false, true);
+        });
+        MenuItem importSupports = new MenuItem("Import supports…");
+        importSupports.setOnAction(e -> chooseSupports(panel.liquidAndSolid.isSelected()));
+        MenuItem csv = new MenuItem("Particles (CSV)…");
+        csv.setOnAction(e -> exportChosen(SimDriver.ExportFormat.PARTICLES_CSV, "particles.csv", "CSV", "*.csv"));
+        MenuItem obj = new MenuItem("Frame (OBJ, v/l)…");
+        obj.setOnAction(e -> exportChosen(SimDriver.ExportFormat.FRAME_OBJ, "frame.obj", "OBJ", "*.obj"));
+        dxfItem.setOnAction(e -> exportChosen(SimDriver.ExportFormat.FRAME_DXF, "frame.dxf", "DXF", "*.dxf"));
+        dxfItem.setDisable(!FrameExport.dxfAvailable());
+        if (!FrameExport.dxfAvailable()) dxfItem.setText("Frame (DXF) — " + FrameExport.DXF_PENDING);
+        Menu export = new Menu("Export", null, csv, obj, dxfItem);
+        MenuItem shot = new MenuItem("Screenshot…");
+        shot.setOnAction(e -> {
+            Path f = choose("Save screenshot", true, "PNG image", "*.png");
+            if (f != null) screenshot(f).whenComplete((p, x) -> Platform.runLater(() -> report(x, "screenshot saved to " + f)));
+        });
+        MenuItem quit = new MenuItem("Quit");
+        quit.setOnAction(e -> stage.fireEvent(new javafx.stage.WindowEvent(stage, javafx.stage.WindowEvent.WINDOW_CLOSE_REQUEST)));
+        Menu file = new Menu("File", null, importVolume, importSupports, new SeparatorMenuItem(), export, shot, new SeparatorMenuItem(), quit);
+        MenuItem keys = new MenuItem("Mouse and keys");
+        keys.setOnAction(e -> info("Mouse and keys", List.of("Left drag: orbit; right or middle drag: pan; wheel: zoom; f: frame the volume.",
+                "Left drag on the yellow emitter cube: move it.", "Click a particle: select it; shift-click: add or remove.",
+                "With 'Place on surface' on: click the volume's surface to add a fixed particle.")));
+        return new MenuBar(file, new Menu("Help", null, keys));
+    }
+
+    private Path choose(String title, boolean save, String what, String pattern) {
+        FileChooser fc = new FileChooser();
+        fc.setTitle(title);
+        fc.getExtensionFilters().add(new FileChooser.ExtensionFilter(what, pattern));
+        Path start = AppOptions.home().resolve("resources/meshes");
+        if (!save && Files.isDirectory(start)) fc.setInitialDirectory(start.toFile());
+        var f = save ? fc.showSaveDialog(stage) : fc.showOpenDialog(stage);
+        return f == null ? null : f.toPath();
+    }
+
+    private void exportChosen(SimDriver.ExportFormat format, String name, String what, String pattern) {
+        FileChooser fc = new FileChooser();
+        fc.setTitle("Export " + what);
+        fc.setInitialFileName(name);
+        fc.getExtensionFilters().add(new FileChooser.ExtensionFilter(what, pattern));
+        var f = fc.showSaveDialog(stage);
+        if (f != null) exportTo(format, f.toPath());
+    }
+
+    /** The Export menu's path after the file was chosen: queues the export, reports in the status bar or a dialog. */
+    CompletableFuture<String> exportTo(SimDriver.ExportFormat format, Path file) {
+        CompletableFuture<String> done = driver.export(format, file);
+        done.whenComplete((line, x) -> Platform.runLater(() -> report(x, line)));
+        return done;
+    }
+
+    private void report(Throwable x, String line) {
+        if (x == null) {
+            status.setText(line);
+            return;
+        }
+        Throwable c = x instanceof java.util.concurrent.CompletionException && x.getCause() != null ? x.getCause() : x;
+        error("Export failed", List.of(String.valueOf(c.getMessage())));
+    }
+
+    // ------------------------------------------------------------------ import
+
+    private void loadStartVolume() {
+        Path f = options.volume();
+        background("Loading " + f.getFileName(), () -> VolumeModel.load(f, false), v -> {
+            driver.loadVolume(v);
+            if (options.supports() != null) importSupports(options.supports(), true);
+            else driver.fixedFromVertices(0.04, true);
+            if (options.particles() > 0) driver.emit(options.particles());
+        }, x -> volumeProblem(f, x));
+    }
+
+    /** Reads and checks a volume off the FX thread; on success replaces the scene (and shows the doctor's report). */
+    void importVolume(Path file, boolean repair, boolean showReport) {
+        background((repair ? "Repairing " : "Loading ") + file.getFileName(), () -> VolumeModel.load(file, repair), v -> {
+            driver.loadVolume(v);
+            if (showReport) info("Mesh doctor: " + file.getFileName(), v.summary());
+        }, x -> volumeProblem(file, x));
+    }
+
+    private void volumeProblem(Path file, Throwable x) {
+        if (x instanceof BadInputException b) {
+            Alert a = new Alert(Alert.AlertType.ERROR);
+            a.initOwner(stage);
+            a.setTitle("Mesh doctor");
+            a.setHeaderText(file.getFileName() + " cannot be filled as it is");
+            a.getDialogPane().setContent(text(b.problems()));
+            ButtonType repair = new ButtonType("Repair", ButtonBar.ButtonData.OK_DONE);
+            a.getButtonTypes().setAll(repair, ButtonType.CANCEL);
+            a.showAndWait().filter(t -> t == repair).ifPresent(t -> importVolume(file, true, true));
+        } else {
+            error("Import failed", List.of(file + ": " + Launcher.rootMessage(x)));
+        }
+    }
+
+    private void chooseSupports(boolean support) {
+        Path f = choose("Import supports (OBJ points)", false, "OBJ points", "*.obj");
+        if (f != null) importSupports(f, support);
+    }
+
+    void importSupports(Path file, boolean support) {
+        background("Reading " + file.getFileName(), () -> SupportsFile.read(file),
+                pts -> driver.fixedAtPoints(pts, support, "from " + file.getFileName()),
+                x -> error("Supports", x instanceof BadInputException b ? b.problems() : List.of(Launcher.rootMessage(x))));
+    }
+
+    /** Runs {@code work} on a background thread with a progress dialog (shown after 300 ms) and a cancel button. */
+    private <T> void background(String title, Callable<T> work, Consumer<T> done, Consumer<Throwable> failed) {
+        Task<T> task = new Task<>() {
+            @Override
+            protected T call() throws Exception { return work.call(); }
+        };
+        Stage dialog = new Stage();
+        dialog.initOwner(stage);
+        dialog.initModality(Modality.NONE);
+        dialog.setTitle(title);
+        ProgressBar bar = new ProgressBar();
+        bar.setPrefWidth(280);
+        Button cancel = new Button("Cancel");
+        cancel.setOnAction(e -> task.cancel());
+        VBox box = new VBox(10, new Label(title + "…"), bar, cancel);
+        box.setPadding(new Insets(14));
+        dialog.setScene(new Scene(box));
+        javafx.animation.PauseTransition later = new javafx.animation.PauseTransition(javafx.util.Duration.millis(300));
+        later.setOnFinished(e -> { if (task.isRunning()) dialog.show(); });
+        later.play();
+        task.setOnSucceeded(e -> { later.stop(); dialog.close(); done.accept(task.getValue()); });
+        task.setOnFailed(e -> { later.stop(); dialog.close(); failed.accept(task.getException()); });
+        task.setOnCancelled(e -> { later.stop(); dialog.close(); status.setText(title + ": cancelled"); });
+        Thread t = new Thread(task, "phaseframe-background");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    private void info(String title, List<String> lines) {
+        Alert a = new Alert(Alert.AlertType.INFORMATION);
+        a.initOwner(stage);
+        a.setTitle(title);
+        a.setHeaderText(title);
+        a.getDialogPane().setContent(text(lines));
+        a.show();
+    }
+
+    private void error(String title, List<String> lines) {
+        Alert a = new Alert(Alert.AlertType.ERROR);
+        a.initOwner(stage);
+        a.setTitle(title);
+        a.setHeaderText(title);
+        a.getDialogPane().setContent(text(lines));
+        a.show();
+    }
+
+    private static TextArea text(List<String> lines) {
+        TextArea t = new TextArea(String.join("\n", lines));
+        t.setEditable(false);
+        t.setWrapText(true);
+        t.setPrefRowCount(Math.min(14, Math.max(3, lines.size() + 1)));
+        t.setPrefColumnCount(70);
+        return t;
+    }
+
+    // ------------------------------------------------------------------ screenshots
+
+    /**
+     * Saves a PNG of the window as the user sees it: the JavaFX scene with the viewport's own
+     * framebuffer in place of the embedded canvas (a native child window the scene graph cannot
+     * capture), or beside it in two-window mode. Call on the FX thread; writes off it.
+     */
+    CompletableFuture<Path> screenshot(Path file) {
+        Scene scene = stage.getScene();
+        WritableImage img = scene.snapshot(null);
+        int w = (int) img.getWidth(), h = (int) img.getHeight();
+        int[] px = new int[w * h];
+        img.getPixelReader().getPixels(0, 0, w, h, PixelFormat.getIntArgbInstance(), px, 0, w);
+        Bounds b = options.twoWindows() ? null : holder.localToScene(holder.getBoundsInLocal());
+        return viewport.requestShot().thenApplyAsync(v -> {
+            int ox = b == null ? w : (int) Math.round(b.getMinX()), oy = b == null ? 0 : (int) Math.round(b.getMinY());
+            int W = b == null ? w + v.width() : w, H = b == null ? Math.max(h, v.height()) : h;
+            BufferedImage out = new BufferedImage(W, H, BufferedImage.TYPE_INT_RGB);
+            out.setRGB(0, 0, w, h, px, 0, w);
+            int vw = Math.min(v.width(), W - ox), vh = Math.min(v.height(), H - oy);
+            for (int y = 0; y < vh; y++) out.setRGB(ox, oy + y, vw, 1, v.argb(), y * v.width(), v.width());
+            try {
+                Files.createDirectories(file.toAbsolutePath().getParent());
+                ImageIO.write(out, "png", file.toFile());
+            } catch (IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+            return file;
+        });
+    }
+}

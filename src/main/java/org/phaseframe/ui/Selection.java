@@ -1,0 +1,51 @@
+package org.phaseframe.ui;
+
+import java.util.Arrays;
+
+/**
+ * The particles picked in the viewport, valid for one particle generation (indices change when
+ * particles are added or deleted, and the selection then empties itself). Written by the viewport,
+ * read by the panel: synchronized, and {@link #indices} returns the same array until it changes.
+ */
+final class Selection {
+
+    private int generation = Integer.MIN_VALUE;
+    private int[] indices = new int[0];
+
+    synchronized void toggle(int i, int gen, boolean add) {
+        if (gen != generation) {
+            generation = gen;
+            indices = new int[0];
+        }
+        int at = -1;
+        for (int k = 0; k < indices.length; k++) if (indices[k] == i) at = k;
+        if (!add) {
+            indices = at >= 0 && indices.length == 1 ? new int[0] : new int[] {i};
+            return;
+        }
+        if (at >= 0) {
+            int[] r = new int[indices.length - 1];
+            System.arraycopy(indices, 0, r, 0, at);
+            System.arraycopy(indices, at + 1, r, at, indices.length - at - 1);
+            indices = r;
+        } else {
+            indices = Arrays.copyOf(indices, indices.length + 1);
+            indices[indices.length - 1] = i;
+        }
+    }
+
+    synchronized void clear() { indices = new int[0]; }
+
+    /** The selected indices for particle generation {@code gen} with {@code n} particles (empty if stale). */
+    synchronized int[] indices(int gen, int n) {
+        if (gen != generation && indices.length > 0) indices = new int[0];
+        generation = gen;
+        return indices;
+    }
+
+    synchronized int generation() { return generation; }
+
+    synchronized int size() { return indices.length; }
+
+    synchronized int[] current() { return indices; }
+}

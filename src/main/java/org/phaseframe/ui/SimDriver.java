@@ -1,0 +1,673 @@
+package org.phaseframe.ui;
+
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Locale;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.function.UnaryOperator;
+import org.phaseframe.delaunay.AdaptedFrame;
+import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.delaunay.FrameQuality;
+import org.phaseframe.delaunay.Topology;
+import org.phaseframe.geom.Aabb;
+import org.phaseframe.io.ParticlesCsv;
+import org.phaseframe.sim.Emitter;
+import org.phaseframe.sim.FreezeThaw;
+import org.phaseframe.sim.GasParameters;
+import org.phaseframe.sim.LiquidParameters;
+import org.phaseframe.sim.Particles;
+import org.phaseframe.sim.Rng;
+import org.phaseframe.sim.Simulation;
+import org.phaseframe.sim.SolidParameters;
+import org.phaseframe.sim.State;
+
+/**
+ * The simulation thread: the only thread that touches the engine's mutable objects
+ * ({@link Simulation}, {@link Particles}). It drains the command queue between steps, runs steps in
+ * batches of "steps per frame" (thesis "Development of the physics simulation sandbox"), and after
+ * each batch publishes an immutable {@link Snapshot}. It never waits on the viewport or the panel;
+ * they never wait on it (commands are queued, snapshots are read from an atomic reference).
+ *
+ * <p>Drawing the adapted frame needs every DT edge classified against the boundary, which costs
+ * about as much as a liquid step; it is refreshed within a time budget (at most a fifth of the
+ * thread's time), between refreshes the last classification is drawn at the current positions.
+ *
+ * <p>Freeze-thaw iterations (thesis chapter 5) run as a small state machine inside the loop, so
+ * commands are still answered while they run.
+ */
+final class SimDriver {
+
+    /** A change applied on the simulation thread between two steps. */
+    @FunctionalInterface
+    interface Command {
+        void apply(SimDriver d) throws Exception;
+    }
+
+    /** One point of the live charts. fitness and edgeCV are NaN when no frame was classified since the last sample. */
+    record ChartSample(long step, State state, double meanStep, double kineticEnergy, double fitness, double edgeCV) {}
+
+    /** One freeze-thaw iteration's solid: its largest and summed node deflection (m). */
+    record Iteration(int iteration, double maxDeflection, double sumDeflection) {}
+
+    /** Export formats offered by the Export menu. DXF plugs in here when {@code io.DxfWriter} exists (issue 7). */
+    enum ExportFormat { PARTICLES_CSV, FRAME_OBJ, FRAME_DXF }
+
+    private record Queued(Command command, long sentNanos) {}
+
+    /** Longest time a batch of steps runs before a snapshot is published (ns). */
+    private static final long BATCH_NANOS = 100_000_000L;
+    /** Interval between chart samples (ns). */
+    private static final long SAMPLE_NANOS = 250_000_000L;
+    /** Default relative weight of the frame classification in the thread's time. */
+    private static final double CLASSIFY_SHARE = 0.2;
+
+    private final LinkedBlockingQueue<Queued> queue = new LinkedBlockingQueue<>();
+    private final AtomicReference<Snapshot> latest = new AtomicReference<>();
+    final ConcurrentLinkedQueue<ChartSample> samples = new ConcurrentLinkedQueue<>();
+    final ConcurrentLinkedQueue<Iteration> iterations = new ConcurrentLinkedQueue<>();
+    private final Thread thread;
+    private volatile boolean stopped;
+    private final long seed;
+
+    // ---- owned by the simulation thread
+    private VolumeModel volume;
+    private Simulation sim;
+    private Emitter emitter;
+    private boolean running;
+    private int stepsPerFrame = 10;
+    private GasParameters gas;
+    private LiquidParameters liquid = LiquidParameters.defaults();
+    private SolidParameters solid = SolidParameters.defaults();
+    private double allowedCrossing = 0;
+    private double minRadiusRatio = 0.02;
+    private boolean gasEdges;
+    private String message = "";
+    private long serial;
+    private int generation;
+    private boolean dirty = true;
+    private long positionsVersion;
+
+    private int[] members = Snapshot.NO_INTS, hidden = Snapshot.NO_INTS, others = Snapshot.NO_INTS;
+    private int classifiedGeneration = -1;
+    private long classifiedVersion = -1;
+    private long lastClassifyEnd;
+    private long classifyCost;
+    private int tetrahedra;
+    private double fitness = Double.NaN, edgeCV = Double.NaN;
+    private final FrameQuality quality = new FrameQuality();
+    private int[] keptTets = new int[0];
+
+    private int[] springsCopy = Snapshot.NO_INTS;
+    private boolean springsCurrent;
+    private boolean[] facesHitCopy = new boolean[0];
+    private int facesHitCount = -1;
+
+    private long windowStart = System.nanoTime();
+    private long windowSteps;
+    private double stepsPerSecond;
+    private long lastSample;
+    private double lastCommandMs, maxCommandMs;
+
+    // freeze-thaw state machine
+    private enum Phase { NONE, LIQUID, SOLID }
+    private Phase ftPhase = Phase.NONE;
+    private int ftLeft, ftDone;
+    private double forceFactorPower = 4;
+    private long ftLiquidSteps = 100, ftSolidSteps = 3000;
+
+    SimDriver(long seed) {
+        this.seed = seed;
+        thread = new Thread(this::loop, "phaseframe-simulation");
+        thread.setDaemon(true);
+    }
+
+    void start() { thread.start(); }
+
+    /** Stops the thread (waits at most a second for the current step to end). */
+    void stop() {
+        stopped = true;
+        thread.interrupt();
+        try {
+            thread.join(1000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Queues a command; returns at once. */
+    void send(Command c) { queue.add(new Queued(c, System.nanoTime())); }
+
+    /** The latest snapshot, or null before the first one. */
+    Snapshot latest() { return latest.get(); }
+
+    // ------------------------------------------------------------------ commands (called from any thread)
+
+    void loadVolume(VolumeModel v) { send(d -> d.replaceVolume(v)); }
+
+    void setRunning(boolean r) { send(d -> d.running = r && d.sim != null); }
+
+    void togglePause() { send(d -> d.running = !d.running && d.sim != null); }
+
+    void stepOnce() {
+        send(d -> {
+            if (d.sim == null) return;
+            d.running = false;
+            d.sim.step();
+            d.countSteps(1);
+            d.positionsVersion++;
+            d.dirty = true;
+        });
+    }
+
+    void setState(State s) {
+        send(d -> {
+            if (d.sim == null) return;
+            d.ftPhase = Phase.NONE;
+            d.ftLeft = 0;
+            d.enter(s);
+            d.running = true;
+        });
+    }
+
+    void freezeThaw(int iterations) {
+        send(d -> {
+            if (d.sim == null || iterations < 1) return;
+            d.ftLeft = iterations;
+            d.ftDone = 0;
+            d.iterations.clear();
+            if (d.sim.state() != State.LIQUID) d.enter(State.LIQUID);
+            d.ftPhase = Phase.LIQUID;
+            d.running = true;
+        });
+    }
+
+    void setStepsPerFrame(int k) { send(d -> d.stepsPerFrame = Math.max(1, k)); }
+
+    void setGas(UnaryOperator<GasParameters> f) {
+        send(d -> {
+            if (d.gas == null) return;
+            d.gas = f.apply(d.gas);
+            if (d.sim != null) d.sim.setGas(d.gas);
+        });
+    }
+
+    void setLiquid(UnaryOperator<LiquidParameters> f) {
+        send(d -> {
+            d.liquid = f.apply(d.liquid);
+            if (d.sim != null) d.sim.setLiquid(d.liquid);
+        });
+    }
+
+    void setSolid(UnaryOperator<SolidParameters> f) {
+        send(d -> {
+            d.solid = f.apply(d.solid);
+            if (d.sim != null) d.sim.setSolid(d.solid);
+        });
+    }
+
+    void setFilter(double allowed, double minRatio) {
+        send(d -> {
+            d.allowedCrossing = allowed;
+            d.minRadiusRatio = minRatio;
+            if (d.sim != null) d.sim.setFilter(allowed, minRatio);
+            d.classifiedVersion = -1;
+        });
+    }
+
+    void setForceFactorPower(double p) { send(d -> d.forceFactorPower = p); }
+
+    void setFreezeThawSteps(long liquidSteps, long solidSteps) {
+        send(d -> {
+            d.ftLiquidSteps = liquidSteps;
+            d.ftSolidSteps = solidSteps;
+        });
+    }
+
+    /** Whether DT edges are computed in the gas state (costly; the liquid always has them). */
+    void setGasEdges(boolean on) { send(d -> d.gasEdges = on); }
+
+    void emit(int count) {
+        send(d -> {
+            if (d.sim == null) return;
+            d.requireNotSolid("emit");
+            d.emitter.emit(count, d.sim.particles(), d.volume.boundary(), d.sim.rng());
+            d.particlesChanged(count + " particles emitted");
+        });
+    }
+
+    void setEmitter(double cx, double cy, double cz, double size) {
+        send(d -> {
+            d.emitter = new Emitter(cx, cy, cz, size);
+            d.dirty = true;
+        });
+    }
+
+    void setEmitterSize(double size) {
+        send(d -> {
+            if (d.emitter == null) return;
+            d.emitter = new Emitter(d.emitter.cx(), d.emitter.cy(), d.emitter.cz(), size);
+            d.dirty = true;
+        });
+    }
+
+    /** Deletes the particles {@code indices} if they still mean what they meant in snapshot generation {@code gen}. */
+    void deleteSelected(int[] indices, int gen) {
+        send(d -> {
+            if (d.sim == null || indices.length == 0) return;
+            if (gen != d.generation) {
+                d.message = "selection out of date (particles changed); select again";
+                return;
+            }
+            d.requireNotSolid("delete");
+            int[] s = indices.clone();
+            Arrays.sort(s);
+            // Descending order: removing i moves the last particle into i, never a still-selected one.
+            for (int k = s.length - 1; k >= 0; k--) {
+                if (k < s.length - 1 && s[k] == s[k + 1]) continue;
+                d.sim.delete(s[k]);
+            }
+            d.particlesChanged(s.length + " selected particles deleted");
+        });
+    }
+
+    void deleteRandom(int count) {
+        send(d -> {
+            if (d.sim == null) return;
+            d.requireNotSolid("delete");
+            int k = d.sim.deleteRandom(count);
+            d.particlesChanged(k + " random free particles deleted");
+        });
+    }
+
+    /**
+     * Fixed particles at the volume's vertices whose height is in the lowest {@code band} fraction
+     * (1 = every vertex), offset just inside (thesis "Fixed particles"); {@code support}: fixed in the
+     * solid too.
+     */
+    void fixedFromVertices(double band, boolean support) {
+        send(d -> {
+            if (d.sim == null) return;
+            d.requireNotSolid("add fixed particles");
+            var m = d.volume.mesh();
+            Aabb box = m.bounds();
+            double top = box.minZ() + band * (box.maxZ() - box.minZ());
+            double[] out = new double[3];
+            int added = 0, skipped = 0;
+            for (int v = 0; v < m.vertexCount(); v++) {
+                if (m.z(v) > top) continue;
+                try {
+                    d.volume.contact().offsetVertexInward(v, d.volume.tolerances().inwardOffset(), out);
+                    d.sim.particles().add(out[0], out[1], out[2], true, support, m.x(v), m.y(v), m.z(v));
+                    added++;
+                } catch (IllegalArgumentException e) {
+                    skipped++;
+                }
+            }
+            d.particlesChanged(added + " fixed particles from vertices" + (skipped > 0 ? " (" + skipped + " skipped)" : ""));
+        });
+    }
+
+    /** Fixed particles at surface or inside points {@code xyz} (a supports file, or clicks). */
+    void fixedAtPoints(double[] xyz, boolean support, String what) {
+        send(d -> {
+            if (d.sim == null) return;
+            d.requireNotSolid("add fixed particles");
+            double[] out = new double[3];
+            int added = 0, outside = 0;
+            for (int k = 0; k + 2 < xyz.length; k += 3) {
+                try {
+                    d.volume.contact().offsetInward(xyz[k], xyz[k + 1], xyz[k + 2], d.volume.tolerances().inwardOffset(), out);
+                    d.sim.particles().add(out[0], out[1], out[2], true, support, xyz[k], xyz[k + 1], xyz[k + 2]);
+                    added++;
+                } catch (IllegalArgumentException e) {
+                    outside++;
+                }
+            }
+            d.particlesChanged(added + " fixed particles " + what + (outside > 0 ? " (" + outside + " outside the volume, skipped)" : ""));
+        });
+    }
+
+    /** Releases every fixed particle (they become free particles). */
+    void releaseFixed() {
+        send(d -> {
+            if (d.sim == null) return;
+            d.requireNotSolid("release fixed particles");
+            Particles p = d.sim.particles();
+            int k = 0;
+            for (int i = 0; i < p.size(); i++) {
+                if (p.fixed[i]) k++;
+                p.fixed[i] = false;
+                p.support[i] = false;
+            }
+            d.particlesChanged(k + " fixed particles released");
+        });
+    }
+
+    /** Writes the current particles or frame to {@code file}; completes with a one-line result or an error. */
+    CompletableFuture<String> export(ExportFormat format, Path file) {
+        CompletableFuture<String> done = new CompletableFuture<>();
+        send(d -> {
+            try {
+                done.complete(d.write(format, file));
+            } catch (Exception e) {
+                done.completeExceptionally(e);
+            }
+        });
+        return done;
+    }
+
+    // ------------------------------------------------------------------ the loop
+
+    private void loop() {
+        while (!stopped) {
+            try {
+                drain();
+                if (sim != null && running) {
+                    runBatch();
+                    publish();
+                } else {
+                    if (dirty || classificationStale()) publish();
+                    Queued q = queue.poll(20, TimeUnit.MILLISECONDS);
+                    if (q != null) apply(q);
+                }
+            } catch (InterruptedException e) {
+                if (stopped) return;
+            } catch (RuntimeException e) {
+                // An engine failure must not kill the thread: stop running, show the line, keep serving commands.
+                running = false;
+                ftPhase = Phase.NONE;
+                message = "simulation stopped: " + e;
+                dirty = true;
+            }
+        }
+    }
+
+    private void drain() {
+        Queued q;
+        while ((q = queue.poll()) != null) apply(q);
+    }
+
+    private void apply(Queued q) {
+        double ms = (System.nanoTime() - q.sentNanos()) * 1e-6;
+        lastCommandMs = ms;
+        maxCommandMs = Math.max(maxCommandMs, ms);
+        try {
+            q.command().apply(this);
+        } catch (IllegalStateException | IllegalArgumentException e) {
+            message = e.getMessage();
+        } catch (Exception e) {
+            message = "command failed: " + e;
+        }
+        dirty = true;
+    }
+
+    private void runBatch() {
+        long t0 = System.nanoTime();
+        int k = 0;
+        while (k < stepsPerFrame) {
+            sim.step();
+            k++;
+            if (advanceFreezeThaw()) break;
+            if (!queue.isEmpty() || System.nanoTime() - t0 > BATCH_NANOS) break;
+        }
+        countSteps(k);
+        positionsVersion++;
+    }
+
+    private void countSteps(int k) {
+        windowSteps += k;
+        long now = System.nanoTime();
+        if (now - windowStart > 1_000_000_000L) {
+            stepsPerSecond = windowSteps * 1e9 / (now - windowStart);
+            windowStart = now;
+            windowSteps = 0;
+        }
+    }
+
+    /** Advances the freeze-thaw machine after a step; true when it changed state (end the batch). */
+    private boolean advanceFreezeThaw() {
+        if (ftPhase == Phase.LIQUID && (sim.settled() || sim.stateSteps() >= ftLiquidSteps)) {
+            sim.setSolid(solid);
+            enter(State.SOLID);
+            ftPhase = Phase.SOLID;
+            return true;
+        }
+        if (ftPhase == Phase.SOLID && (sim.settled() || sim.stateSteps() >= ftSolidSteps)) {
+            ftDone++;
+            ftLeft--;
+            iterations.add(new Iteration(ftDone, sim.maxDeflection(), sim.sumDeflection()));
+            message = String.format(Locale.ROOT, "freeze-thaw iteration %d: max deflection %.4g m", ftDone, sim.maxDeflection());
+            if (ftLeft > 0) {
+                FreezeThaw.updateForceFactors(sim, forceFactorPower);
+                sim.thaw();
+                ftPhase = Phase.LIQUID;
+            } else {
+                ftPhase = Phase.NONE;
+            }
+            springsCurrent = false;
+            return true;
+        }
+        return false;
+    }
+
+    private void enter(State s) {
+        if (s == State.SOLID) {
+            sim.freeze();
+            springsCurrent = false;
+        } else {
+            sim.setState(s);
+        }
+        classifiedVersion = -1;
+    }
+
+    private void requireNotSolid(String what) {
+        if (sim.state() == State.SOLID) throw new IllegalStateException("cannot " + what + " in the solid state: press Liquid or Gas first");
+    }
+
+    private void particlesChanged(String what) {
+        sim.particlesChanged();
+        generation++;
+        positionsVersion++;
+        message = what;
+        dirty = true;
+    }
+
+    private void replaceVolume(VolumeModel v) {
+        volume = v;
+        Rng rng = new Rng(seed);
+        gas = GasParameters.defaults(v.volume());
+        sim = new Simulation(v.boundary(), new Particles(1024), gas, rng, v.volume());
+        sim.setLiquid(liquid);
+        sim.setSolid(solid);
+        // The allowable intersecting edge length is a length in the volume's units: keep it within its scale.
+        allowedCrossing = Math.min(allowedCrossing, 0.1 * v.bounds().diagonal());
+        sim.setFilter(allowedCrossing, minRadiusRatio);
+        emitter = Emitter.defaultFor(v.boundary(), v.bounds(), v.volume(), rng);
+        running = false;
+        ftPhase = Phase.NONE;
+        ftLeft = 0;
+        facesHitCopy = new boolean[v.boundary().faceCount()];
+        facesHitCount = -1;
+        iterations.clear();
+        particlesChanged("loaded " + v.file().getFileName());
+    }
+
+    // ------------------------------------------------------------------ snapshots
+
+    private boolean wantEdges() {
+        return sim != null && sim.state() != State.SOLID && (sim.state() == State.LIQUID || gasEdges);
+    }
+
+    private boolean classificationStale() {
+        return wantEdges() && (classifiedGeneration != generation || classifiedVersion != positionsVersion);
+    }
+
+    private void publish() {
+        dirty = false;
+        if (sim == null) {
+            latest.set(new Snapshot(++serial, generation, null, 0, Snapshot.NO_FLOATS, new byte[0], Snapshot.NO_INTS,
+                    Snapshot.NO_INTS, Snapshot.NO_INTS, Snapshot.NO_INTS, Snapshot.NO_FLOATS, null, new boolean[0], 0, null,
+                    stats(0, 0)));
+            return;
+        }
+        Particles p = sim.particles();
+        int n = p.size();
+        long now = System.nanoTime();
+        if (wantEdges()) {
+            boolean structural = classifiedGeneration != generation;
+            boolean due = classifiedVersion != positionsVersion && (now - lastClassifyEnd) * CLASSIFY_SHARE >= classifyCost * (1 - CLASSIFY_SHARE);
+            if (structural || due || (!running && classifiedVersion != positionsVersion)) classify();
+        } else if (sim.state() == State.SOLID || classifiedGeneration != generation) {
+            members = hidden = others = Snapshot.NO_INTS;
+            classifiedGeneration = generation;
+        }
+        float[] xyz = new float[3 * n];
+        byte[] kind = new byte[n];
+        double ke = 0, dt = gas.timeStep();
+        int free = 0;
+        for (int i = 0; i < n; i++) {
+            xyz[3 * i] = (float) p.x[i];
+            xyz[3 * i + 1] = (float) p.y[i];
+            xyz[3 * i + 2] = (float) p.z[i];
+            kind[i] = p.support[i] ? Snapshot.SUPPORT : p.fixed[i] ? Snapshot.FIXED : Snapshot.FREE;
+            if (!p.fixed[i]) {
+                double vx = p.x[i] - p.px[i], vy = p.y[i] - p.py[i], vz = p.z[i] - p.pz[i];
+                ke += 0.5 * (vx * vx + vy * vy + vz * vz);
+                free++;
+            }
+        }
+        double step = sim.state() == State.SOLID ? sim.solidTimeStep() : dt;
+        ke = free == 0 ? 0 : ke / free / (step * step);
+        int[] springs = Snapshot.NO_INTS;
+        float[] strain = Snapshot.NO_FLOATS;
+        float[] nodeStrain = null;
+        if (sim.state() == State.SOLID) {
+            if (!springsCurrent) {
+                springsCopy = Arrays.copyOf(sim.springs(), 2 * sim.springCount());
+                springsCurrent = true;
+            }
+            springs = springsCopy;
+            strain = new float[sim.springCount()];
+            double[] s = sim.springStrains();
+            for (int k = 0; k < strain.length; k++) strain[k] = (float) s[k];
+            nodeStrain = new float[n];
+            double[] ps = sim.particleStrains();
+            for (int i = 0; i < n; i++) nodeStrain[i] = (float) ps[i];
+        }
+        boolean[] hit = sim.facesHit();
+        int hc = 0;
+        for (boolean b : hit) if (b) hc++;
+        if (hc != facesHitCount) {
+            facesHitCopy = hit.clone();
+            facesHitCount = hc;
+        }
+        if (sim.state() != State.SOLID && now - lastSample >= SAMPLE_NANOS) {
+            lastSample = now;
+            samples.add(new ChartSample(sim.steps(), sim.state(), sim.meanStep(), ke, fitness, edgeCV));
+            fitness = edgeCV = Double.NaN;
+        }
+        latest.set(new Snapshot(++serial, generation, volume, n, xyz, kind, members, hidden, others, springs, strain,
+                nodeStrain, facesHitCopy, facesHitCount, emitter, stats(tetrahedra, ke)));
+    }
+
+    private Snapshot.Stats stats(int tets, double ke) {
+        State state = sim == null ? State.GAS : sim.state();
+        return new Snapshot.Stats(state, running, sim == null ? 0 : sim.steps(), running ? stepsPerSecond : 0, tets,
+                sim == null ? 0 : sim.spacing(), sim == null ? 0 : sim.meanStep(), ke,
+                sim == null ? 0 : sim.maxDeflection(), sim == null ? 0 : sim.facesHitFraction(), lastCommandMs, maxCommandMs,
+                stepsPerFrame, ftLeft, ftDone, gas, liquid, solid, allowedCrossing, minRadiusRatio, message);
+    }
+
+    /** Classifies every DT edge of the current positions (adapted frame) into the three drawn lists. */
+    private void classify() {
+        long t0 = System.nanoTime();
+        classifiedGeneration = generation;
+        classifiedVersion = positionsVersion;
+        if (!sim.updateFrame()) {
+            members = hidden = others = Snapshot.NO_INTS;
+            tetrahedra = 0;
+        } else {
+            Topology topo = sim.topology();
+            AdaptedFrame f = sim.frame();
+            int[] e = topo.edges();
+            int ec = topo.edgeCount();
+            int nm = 0, nh = 0, no = 0;
+            for (int k = 0; k < ec; k++) {
+                if (topo.isHidden(k)) nh++;
+                else if (f.isMember(k)) nm++;
+                else no++;
+            }
+            int[] m = new int[2 * nm], h = new int[2 * nh], o = new int[2 * no];
+            nm = nh = no = 0;
+            for (int k = 0; k < ec; k++) {
+                int[] dst;
+                int at;
+                if (topo.isHidden(k)) { dst = h; at = nh++; } else if (f.isMember(k)) { dst = m; at = nm++; } else { dst = o; at = no++; }
+                dst[2 * at] = e[2 * k];
+                dst[2 * at + 1] = e[2 * k + 1];
+            }
+            members = m;
+            hidden = h;
+            others = o;
+            Delaunay dt = sim.delaunay();
+            int tc = dt.tetrahedronCount();
+            if (keptTets.length < 4 * tc) keptTets = new int[4 * tc + 64];
+            int kc = 0;
+            int[] t = dt.tetrahedra();
+            for (int s = 0; s < tc; s++) {
+                if (!f.kept(s)) continue;
+                System.arraycopy(t, 4 * s, keptTets, 4 * kc, 4);
+                kc++;
+            }
+            tetrahedra = kc;
+            FrameQuality.Report r = quality.measure(dt.points(), keptTets, kc, topo);
+            fitness = r.equilateralFitness();
+            edgeCV = r.edgeLengthCV();
+        }
+        lastClassifyEnd = System.nanoTime();
+        classifyCost = lastClassifyEnd - t0;
+    }
+
+    // ------------------------------------------------------------------ export
+
+    private String write(ExportFormat format, Path file) throws Exception {
+        if (sim == null) throw new IllegalStateException("nothing to export: no volume loaded");
+        Particles p = sim.particles();
+        switch (format) {
+            case PARTICLES_CSV -> {
+                ParticlesCsv.write(p, file);
+                return p.size() + " particles written to " + file;
+            }
+            case FRAME_OBJ -> {
+                int[] pairs;
+                int count;
+                if (sim.state() == State.SOLID) {
+                    pairs = sim.springs();
+                    count = sim.springCount();
+                } else {
+                    if (!sim.updateFrame()) throw new IllegalStateException("no frame yet: fewer than four particles, or all coplanar");
+                    Topology topo = sim.topology();
+                    AdaptedFrame f = sim.frame();
+                    pairs = new int[2 * topo.edgeCount()];
+                    count = 0;
+                    for (int k = 0; k < topo.edgeCount(); k++) {
+                        if (topo.isHidden(k) || !f.isMember(k)) continue;
+                        pairs[2 * count] = topo.edges()[2 * k];
+                        pairs[2 * count + 1] = topo.edges()[2 * k + 1];
+                        count++;
+                    }
+                }
+                FrameExport.writeObj(file, p.exportPositions(), p.size(), pairs, count,
+                        "Phaseframe frame: " + p.size() + " nodes, " + count + " members (" + sim.state() + ")",
+                        "volume: " + volume.file().getFileName());
+                return p.size() + " nodes and " + count + " members written to " + file;
+            }
+            case FRAME_DXF -> throw new UnsupportedOperationException(FrameExport.DXF_PENDING);
+            default -> throw new IllegalArgumentException("unknown format " + format);
+        }
+    }
+}
