@@ -25,7 +25,7 @@ final class Camera {
         tx = 0.5 * (box.minX() + box.maxX());
         ty = 0.5 * (box.minY() + box.maxY());
         tz = 0.5 * (box.minZ() + box.maxZ());
-        distance = 0.62 * box.diagonal() / Math.tan(FOV_Y / 2);
+        distance = 0.5 * box.diagonal() / Math.tan(FOV_Y / 2);
     }
 
     void orbit(double dxPixels, double dyPixels) {

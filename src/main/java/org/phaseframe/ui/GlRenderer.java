@@ -49,7 +49,7 @@ final class GlRenderer {
             }
             """;
     private static final int A_POS = 0, A_COLOR = 1, A_SIZE = 2;
-    private static final int TRACE_PARTICLES = 400;
+    private static final int TRACE_PARTICLES = 100;
     static final int TRACE_LENGTH = 100;
     private static final float[] WIDTHS = {1f, 2f, 3.5f, 5f};
 
@@ -335,7 +335,7 @@ final class GlRenderer {
         } else if (n > 0) {
             bindPositions(gl, posVbo);
             if (o.others) drawIndexed(gl, othersIbo, upOthers.length, 0.38f, 0.40f, 0.45f, 1f);
-            if (o.hidden) drawIndexed(gl, hiddenIbo, upHidden.length, 0.85f, 0.45f, 0.15f, 1f);
+            if (o.hidden) drawIndexed(gl, hiddenIbo, upHidden.length, 0.55f, 0.33f, 0.16f, 1f);
             if (o.members) drawIndexed(gl, membersIbo, upMembers.length, 0.55f, 0.78f, 1f, 1f);
         }
         if (o.particles && n > 0) {
@@ -394,9 +394,9 @@ final class GlRenderer {
                 v[q + 1] = slot[3 * i + 1];
                 v[q + 2] = slot[3 * i + 2];
                 v[q + 3] = 1f;
-                v[q + 4] = 0.75f;
-                v[q + 5] = 0.3f;
-                v[q + 6] = 0.85f * (a + 1) / len;
+                v[q + 4] = 0.85f;
+                v[q + 5] = 0.2f;
+                v[q + 6] = 0.7f * (a + 1) / len;
             }
         }
         floats(gl, traceVbo, v, v.length);

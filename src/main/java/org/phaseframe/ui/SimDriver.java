@@ -388,7 +388,13 @@ final class SimDriver {
 
     private void drain() {
         Queued q;
-        while ((q = queue.poll()) != null) apply(q);
+        boolean any = false;
+        while ((q = queue.poll()) != null) {
+            apply(q);
+            any = true;
+        }
+        // Answer at once: the panel sees the change before the next (possibly long) step.
+        if (any) publish();
     }
 
     private void apply(Queued q) {

@@ -40,6 +40,8 @@ public final class Viewport extends PApplet {
     private volatile int edgesDrawn;
     private long fpsWindowStart = System.nanoTime();
     private int fpsFrames;
+    private long drawNanos;
+    private volatile double drawMs;
     private long lastLog = System.nanoTime();
     private volatile boolean started;
 
@@ -99,6 +101,9 @@ public final class Viewport extends PApplet {
             camera.fit(framed.bounds());
         }
         camera.update(width, height);
+        long t0 = System.nanoTime();
+        // A cleared frame tells Processing it need not keep the previous one in an extra framebuffer layer.
+        background(28, 31, 36);
         PGL pgl = beginPGL();
         GL2 gl = ((PJOGL) pgl).gl.getGL2();
         renderer.draw(gl, s, camera, options, selection, dragEmitter, width, height);
@@ -108,6 +113,7 @@ public final class Viewport extends PApplet {
             f.complete(readPixels(gl, width, height));
         }
         endPGL();
+        drawNanos += System.nanoTime() - t0;
         edgesDrawn = renderer.edgesDrawn(s, options);
         started = true;
         countFrame(s);
@@ -118,13 +124,15 @@ public final class Viewport extends PApplet {
         long now = System.nanoTime();
         if (now - fpsWindowStart >= 1_000_000_000L) {
             fps = fpsFrames * 1e9 / (now - fpsWindowStart);
+            drawMs = drawNanos * 1e-6 / Math.max(1, fpsFrames);
+            drawNanos = 0;
             fpsFrames = 0;
             fpsWindowStart = now;
         }
         if (logFps && now - lastLog >= 5_000_000_000L && s != null) {
             lastLog = now;
-            System.err.printf(Locale.ROOT, "phaseframe: fps=%.1f viewport=%dx%d particles=%d edges=%d state=%s steps/s=%.1f command-ms=%.0f (max %.0f)%n",
-                    fps, width, height, s.n(), edgesDrawn, s.stats().state(), s.stats().stepsPerSecond(), s.stats().lastCommandMs(),
+            System.err.printf(Locale.ROOT, "phaseframe: fps=%.1f draw-ms=%.1f viewport=%dx%d particles=%d edges=%d state=%s steps/s=%.1f command-ms=%.0f (max %.0f)%n",
+                    fps, drawMs, width, height, s.n(), edgesDrawn, s.stats().state(), s.stats().stepsPerSecond(), s.stats().lastCommandMs(),
                     s.stats().maxCommandMs());
         }
     }

@@ -1,0 +1,81 @@
+package org.phaseframe.ui;
+
+import static org.junit.jupiter.api.Assertions.fail;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.nio.file.Path;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
+import java.util.function.BooleanSupplier;
+import java.util.function.Supplier;
+import javafx.application.Platform;
+import javafx.stage.Stage;
+
+/** Starts the real application window in this JVM (once) and drives it from tests; needs a display. */
+final class UiHarness {
+
+    private static MainWindow window;
+
+    private UiHarness() {}
+
+    /** Skips the calling test (JUnit assumption) when there is no display. */
+    static void assumeDisplay() {
+        String d = System.getenv("DISPLAY");
+        assumeTrue(d != null && !d.isBlank(), "no DISPLAY: UI tests run under xvfb-run (see .ci/run)");
+    }
+
+    /** Opens the window once per JVM with {@code options}; waits until the viewport draws and the volume is loaded. */
+    static synchronized MainWindow open(AppOptions options) throws Exception {
+        if (window != null) return window;
+        String problem = Launcher.environmentProblem();
+        if (problem != null) fail("the display cannot run the GUI: " + problem);
+        CompletableFuture<MainWindow> w = new CompletableFuture<>();
+        Platform.startup(() -> {
+            try {
+                MainWindow m = MainWindow.open(new Stage(), options);
+                m.onStartFailure(msg -> w.completeExceptionally(new AssertionError(msg)));
+                w.complete(m);
+            } catch (Throwable t) {
+                w.completeExceptionally(t);
+            }
+        });
+        window = w.get(60, TimeUnit.SECONDS);
+        await("the viewport draws", () -> window.viewport().started(), 60);
+        await("the start volume is loaded with its particles",
+                () -> window.driver().latest() != null && window.driver().latest().volume() != null
+                        && window.driver().latest().n() >= options.particles(), 60);
+        return window;
+    }
+
+    static AppOptions options(String mesh, int particles, int w, int h) {
+        return new AppOptions(false, Path.of("resources/meshes/" + mesh + ".obj"), null, particles, w, h, true, 1);
+    }
+
+    /** Runs {@code r} on the FX thread and waits for it. */
+    static void fx(Runnable r) throws Exception {
+        fxGet(() -> {
+            r.run();
+            return null;
+        });
+    }
+
+    static <T> T fxGet(Supplier<T> s) throws Exception {
+        CompletableFuture<T> f = new CompletableFuture<>();
+        Platform.runLater(() -> {
+            try {
+                f.complete(s.get());
+            } catch (Throwable t) {
+                f.completeExceptionally(t);
+            }
+        });
+        return f.get(30, TimeUnit.SECONDS);
+    }
+
+    static void await(String what, BooleanSupplier cond, long seconds) throws InterruptedException {
+        long end = System.nanoTime() + seconds * 1_000_000_000L;
+        while (!cond.getAsBoolean()) {
+            if (System.nanoTime() > end) fail("timed out after " + seconds + " s waiting until " + what);
+            Thread.sleep(50);
+        }
+    }
+}

@@ -1,0 +1,124 @@
+package org.phaseframe.ui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.phaseframe.ui.UiHarness.await;
+import static org.phaseframe.ui.UiHarness.fx;
+import static org.phaseframe.ui.UiHarness.fxGet;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.phaseframe.sim.State;
+
+/**
+ * Smoke test of the desktop app in a real window (under Xvfb in CI): starts it, drives gas →
+ * liquid → solid → freeze-thaw from the panel's buttons, saves screenshots of the window to
+ * {@code target/screenshots/}, checks from the viewport's pixels that particles, edges and the
+ * coloured solid were drawn, and exports through the Export menu's path. Skips without a display.
+ */
+class UiSmokeTest {
+
+    private static final Path SHOTS = Path.of("target/screenshots");
+    private static MainWindow w;
+
+    @BeforeAll
+    static void start() throws Exception {
+        UiHarness.assumeDisplay();
+        w = UiHarness.open(UiHarness.options("torus", 800, 900, 620));
+        await("the embedded canvas is in place", () -> w.viewport().fps() > 0, 30);
+    }
+
+    @Test
+    void gasLiquidSolidFreezeThawAndExport() throws Exception {
+        SimDriver d = w.driver();
+        shot("start");
+
+        fx(() -> w.panel().gas.fire());
+        long s0 = d.latest().stats().steps();
+        await("gas steps run", () -> d.latest().stats().state() == State.GAS && d.latest().stats().steps() > s0 + 1500, 120);
+        fx(() -> w.view().traces = true);
+        Thread.sleep(1500);
+        Counts gas = shot("gas");
+        assertTrue(gas.distinct > 50, "the gas viewport is not blank: " + gas);
+        assertTrue(gas.white > 300, "particles are drawn (white pixels): " + gas);
+        fx(() -> w.view().traces = false);
+
+        int before = d.latest().n();
+        fx(() -> w.panel().deleteRandom.fire());
+        await("delete N at random removes 100 particles", () -> d.latest().n() == before - 100, 30);
+
+        fx(() -> w.panel().liquid.fire());
+        await("the liquid runs with a classified frame",
+                () -> d.latest().stats().state() == State.LIQUID && d.latest().members().length > 1000 && d.latest().stats().steps() > 0, 120);
+        long l0 = d.latest().stats().steps();
+        await("liquid steps run", () -> d.latest().stats().steps() > l0 + 20, 120);
+        Counts liquid = shot("liquid");
+        assertTrue(liquid.blue > 1500, "frame members are drawn (light-blue pixels): " + liquid);
+        assertTrue(liquid.white > 200, "particles are drawn: " + liquid);
+
+        fx(() -> w.panel().solid.fire());
+        await("the solid runs", () -> d.latest().stats().state() == State.SOLID && d.latest().springs().length > 0
+                && d.latest().stats().maxDeflection() > 0, 60);
+        Thread.sleep(1500);
+        Counts solid = shot("solid");
+        assertTrue(solid.red > 200, "members in tension are red: " + solid);
+        assertTrue(solid.blue > 200, "members in compression are blue: " + solid);
+
+        Path obj = SHOTS.resolve("frame.obj");
+        String line = w.exportTo(SimDriver.ExportFormat.FRAME_OBJ, obj).get(30, TimeUnit.SECONDS);
+        assertTrue(line.contains("members"), line);
+        List<String> lines = Files.readAllLines(obj);
+        long v = lines.stream().filter(x -> x.startsWith("v ")).count();
+        List<String> ls = lines.stream().filter(x -> x.startsWith("l ")).toList();
+        assertEquals(d.latest().n(), v, "one vertex per node");
+        assertEquals(d.latest().springs().length / 2, ls.size(), "one line per solid member");
+        for (String l : ls) {
+            String[] p = l.split(" ");
+            int a = Integer.parseInt(p[1]), b = Integer.parseInt(p[2]);
+            assertTrue(a >= 1 && a <= v && b >= 1 && b <= v && a != b, "member indices in range: " + l);
+        }
+        Path csv = SHOTS.resolve("particles.csv");
+        w.exportTo(SimDriver.ExportFormat.PARTICLES_CSV, csv).get(30, TimeUnit.SECONDS);
+        List<String> rows = Files.readAllLines(csv);
+        assertEquals("x,y,z,fixed", rows.get(0));
+        assertEquals(d.latest().n() + 1, rows.size());
+
+        fx(() -> {
+            w.panel().ftLiquidSteps.userSet(20);
+            w.panel().ftSolidSteps.userSet(400);
+            w.panel().iterations.getValueFactory().setValue(2);
+            w.panel().freezeThaw.fire();
+        });
+        await("two freeze-thaw iterations", () -> d.latest().stats().freezeThawDone() == 2 && d.latest().stats().freezeThawLeft() == 0, 240);
+        Thread.sleep(800);
+        shot("freeze-thaw");
+        assertTrue(w.maxPulseGapMs() < 2000, "the FX thread never froze for long: " + w.maxPulseGapMs() + " ms");
+    }
+
+    /** Colour counts of the viewport's pixels. */
+    record Counts(int distinct, int white, int blue, int red) {}
+
+    private static Counts shot(String name) throws Exception {
+        Files.createDirectories(SHOTS);
+        fxGet(() -> w.screenshot(SHOTS.resolve(name + ".png"))).get(30, TimeUnit.SECONDS);
+        Viewport.Image img = w.viewport().requestShot().get(30, TimeUnit.SECONDS);
+        Set<Integer> colours = new HashSet<>();
+        int white = 0, blue = 0, red = 0;
+        for (int p : img.argb()) {
+            int r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
+            colours.add(p & 0xF8F8F8);
+            if (r > 190 && g > 190 && b > 190) white++;
+            if (b > 150 && b > r + 50 && b > g + 10) blue++;
+            if (r > 150 && r > g + 60 && r > b + 60) red++;
+        }
+        Counts c = new Counts(colours.size(), white, blue, red);
+        System.err.println("screenshot " + name + ": " + c);
+        return c;
+    }
+}
