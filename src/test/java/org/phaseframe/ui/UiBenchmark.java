@@ -34,6 +34,13 @@ class UiBenchmark {
         await("the liquid frame is classified", () -> d.latest().stats().state() == State.LIQUID && d.latest().members().length > 0, 120);
         Thread.sleep(3000);
         out.add(measure(w, "liquid", 30));
+        fx(() -> w.panel().pause.fire());
+        await("paused", () -> !d.latest().stats().running(), 30);
+        out.add(measure(w, "liquid frame, simulation paused (drawing only)", 10));
+        fx(() -> w.panel().pause.fire());
+        await("running", () -> d.latest().stats().running(), 30);
+        out.add(String.format(Locale.ROOT, "load average while measuring: %.2f on %d cores (other jobs share the machine)",
+                java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage(), Runtime.getRuntime().availableProcessors()));
         // panel input: slider moves on the FX thread, timed until the simulation thread applied them
         double worst = 0, sum = 0;
         int k = 10;
