@@ -16,12 +16,12 @@ import org.phaseframe.structure.Material;
  * where the adapted filter hid it; supports on all three axes for particles fixed in the solid; the
  * hull faces of the kept tetrahedra as faces for area loads. Every member gets {@code section}.
  */
-final class FrameAssembler {
+public final class FrameAssembler {
 
     private FrameAssembler() {}
 
     /** The frame of the current particle positions of {@code sim} (taken before any solid deflection). */
-    static Frame assemble(Simulation sim, double[] positions, ChsSection section) throws InvalidFrameException {
+    public static Frame assemble(Simulation sim, double[] positions, ChsSection section) throws InvalidFrameException {
         if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
         AdaptedFrame af = sim.frame();
         Topology ft = af.frameTopology(sim.delaunay(), sim.topology());
@@ -58,7 +58,7 @@ final class FrameAssembler {
     }
 
     /** Per member, whether it is an edge of one of the frame's hull faces (it lies on the volume's surface). */
-    static boolean[] surfaceMembers(Frame frame) {
+    public static boolean[] surfaceMembers(Frame frame) {
         java.util.Set<Long> edges = new java.util.HashSet<>();
         for (int f = 0; f < frame.faceCount(); f++) {
             for (int k = 0; k < 3; k++) {
@@ -72,5 +72,34 @@ final class FrameAssembler {
             out[m] = edges.contains(((long) Math.min(a, c) << 32) | Math.max(a, c));
         }
         return out;
+    }
+
+    /**
+     * The frame of the simulation as it stands: in the solid state its springs at the frozen
+     * (undeflected) positions, otherwise the adapted frame of the current positions. For the GUI's
+     * exports.
+     */
+    public static Frame current(Simulation sim, ChsSection section) throws InvalidFrameException {
+        if (sim.state() != org.phaseframe.sim.State.SOLID) return assemble(sim, sim.particles().positions(), section);
+        Particles p = sim.particles();
+        int[] node = new int[p.size()];
+        java.util.Arrays.fill(node, -1);
+        int[] sp = sim.springs();
+        double[] at = new double[3];
+        Frame.Builder b = Frame.builder(Material.S355);
+        for (int k = 0; k < 2 * sim.springCount(); k++) {
+            int i = sp[k];
+            if (node[i] >= 0) continue;
+            sim.frozenPosition(i, at);
+            boolean s = p.support[i];
+            node[i] = p.fixed[i] ? b.node(i, p.ex[i], p.ey[i], p.ez[i], s, s, s) : b.node(i, at[0], at[1], at[2], s, s, s);
+        }
+        for (int k = 0; k < sim.springCount(); k++) b.member(k, node[sp[2 * k]], node[sp[2 * k + 1]], section.area(), section, false);
+        return b.build();
+    }
+
+    /** The default member section (the one the solid's default stiffness describes). */
+    public static ChsSection defaultSection() {
+        return org.phaseframe.io.StructureJson.bundledCatalogue().find(FillCommand.DEFAULT_SECTION).orElseThrow();
     }
 }

@@ -205,8 +205,6 @@ final class MainWindow {
         MenuItem obj = new MenuItem("Frame (OBJ, v/l)…");
         obj.setOnAction(e -> exportChosen(SimDriver.ExportFormat.FRAME_OBJ, "frame.obj", "OBJ", "*.obj"));
         dxfItem.setOnAction(e -> exportChosen(SimDriver.ExportFormat.FRAME_DXF, "frame.dxf", "DXF", "*.dxf"));
-        dxfItem.setDisable(!FrameExport.dxfAvailable());
-        if (!FrameExport.dxfAvailable()) dxfItem.setText("Frame (DXF) — " + FrameExport.DXF_PENDING);
         Menu export = new Menu("Export", null, csv, obj, dxfItem);
         MenuItem shot = new MenuItem("Screenshot…");
         shot.setOnAction(e -> {
@@ -299,7 +297,7 @@ final class MainWindow {
     }
 
     void importSupports(Path file, boolean support) {
-        background("Reading " + file.getFileName(), () -> SupportsFile.read(file),
+        background("Reading " + file.getFileName(), () -> org.phaseframe.io.SupportsReader.read(file).xyz(),
                 pts -> driver.fixedAtPoints(pts, support, "from " + file.getFileName()),
                 x -> error("Supports", x instanceof BadInputException b ? b.problems() : List.of(Launcher.rootMessage(x))));
     }

@@ -1,5 +1,8 @@
 package org.phaseframe.ui;
 
+import org.phaseframe.app.FrameAssembler;
+import org.phaseframe.structure.Frame;
+
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.Locale;
@@ -645,34 +648,19 @@ final class SimDriver {
         Particles p = sim.particles();
         switch (format) {
             case PARTICLES_CSV -> {
-                ParticlesCsv.write(p, file);
+                ParticlesCsv.write(p, file, true);
                 return p.size() + " particles written to " + file;
             }
-            case FRAME_OBJ -> {
-                int[] pairs;
-                int count;
-                if (sim.state() == State.SOLID) {
-                    pairs = sim.springs();
-                    count = sim.springCount();
-                } else {
-                    if (!sim.updateFrame()) throw new IllegalStateException("no frame yet: fewer than four particles, or all coplanar");
-                    Topology topo = sim.topology();
-                    AdaptedFrame f = sim.frame();
-                    pairs = new int[2 * topo.edgeCount()];
-                    count = 0;
-                    for (int k = 0; k < topo.edgeCount(); k++) {
-                        if (topo.isHidden(k) || !f.isMember(k)) continue;
-                        pairs[2 * count] = topo.edges()[2 * k];
-                        pairs[2 * count + 1] = topo.edges()[2 * k + 1];
-                        count++;
-                    }
-                }
-                FrameExport.writeObj(file, p.exportPositions(), p.size(), pairs, count,
-                        "Phaseframe frame: " + p.size() + " nodes, " + count + " members (" + sim.state() + ")",
-                        "volume: " + volume.file().getFileName());
-                return p.size() + " nodes and " + count + " members written to " + file;
+            case FRAME_OBJ, FRAME_DXF -> {
+                Frame frame = FrameAssembler.current(sim, FrameAssembler.defaultSection());
+                String name = file.getFileName().toString();
+                String base = name.contains(".") ? name.substring(0, name.lastIndexOf('.')) : name;
+                Path dir = file.toAbsolutePath().getParent();
+                String ext = format == ExportFormat.FRAME_OBJ ? "obj" : "dxf";
+                org.phaseframe.io.FrameExport.write(frame, FrameAssembler.surfaceMembers(frame), null, java.util.Set.of(ext), dir, base);
+                return frame.nodeCount() + " nodes and " + frame.memberCount() + " members written to " + dir.resolve(base + "." + ext)
+                        + " (" + sim.state() + ")";
             }
-            case FRAME_DXF -> throw new UnsupportedOperationException(FrameExport.DXF_PENDING);
             default -> throw new IllegalArgumentException("unknown format " + format);
         }
     }

@@ -68,19 +68,6 @@ class PickingTest {
     }
 
     @Test
-    void frameObjAndSupportsFile() throws Exception {
-        String t = FrameExport.objText(new double[] {0, 0, 0, 1, 0, 0, 0, 1, 0}, 3, new int[] {0, 1, 1, 2}, 2, "c");
-        assertEquals("# c\nv 0.0 0.0 0.0\nv 1.0 0.0 0.0\nv 0.0 1.0 0.0\nl 1 2\nl 2 3\n", t);
-        Path f = Path.of("target/supports-test.obj");
-        java.nio.file.Files.writeString(f, "# points\nv 1 2 3\nf 1 1 1\nv 4 5 6\n");
-        assertArrayEquals(new double[] {1, 2, 3, 4, 5, 6}, SupportsFile.read(f), 0);
-        java.nio.file.Files.writeString(f, "v 1 2\nv a b c\n");
-        var e = org.junit.jupiter.api.Assertions.assertThrows(org.phaseframe.io.BadInputException.class, () -> SupportsFile.read(f));
-        assertEquals(2, e.problems().size());
-        assertTrue(e.problems().get(0).contains(":1:"), e.problems().get(0));
-    }
-
-    @Test
     void options() throws Exception {
         AppOptions o = AppOptions.parse(java.util.List.of("--two-windows", "--viewport", "1280x800", "--particles", "5000"));
         assertTrue(o.twoWindows());

@@ -76,13 +76,20 @@ class UiSmokeTest {
         List<String> lines = Files.readAllLines(obj);
         long v = lines.stream().filter(x -> x.startsWith("v ")).count();
         List<String> ls = lines.stream().filter(x -> x.startsWith("l ")).toList();
-        assertEquals(d.latest().n(), v, "one vertex per node");
+        assertTrue(v > 0 && v <= d.latest().n(), "one vertex per frame node: " + v);
         assertEquals(d.latest().springs().length / 2, ls.size(), "one line per solid member");
         for (String l : ls) {
             String[] p = l.split(" ");
             int a = Integer.parseInt(p[1]), b = Integer.parseInt(p[2]);
             assertTrue(a >= 1 && a <= v && b >= 1 && b <= v && a != b, "member indices in range: " + l);
         }
+        Path dxf = SHOTS.resolve("frame.dxf");
+        String dl = w.exportTo(SimDriver.ExportFormat.FRAME_DXF, dxf).get(30, TimeUnit.SECONDS);
+        assertTrue(dl.contains("members"), dl);
+        List<String> dxfLines = Files.readAllLines(dxf);
+        long lineEntities = dxfLines.stream().filter(x -> x.strip().equals("LINE")).count();
+        assertEquals(ls.size(), lineEntities, "one DXF LINE per member, as in the OBJ");
+        assertTrue(dxfLines.stream().anyMatch(x -> x.strip().equals("EOF")), "a complete DXF");
         Path csv = SHOTS.resolve("particles.csv");
         w.exportTo(SimDriver.ExportFormat.PARTICLES_CSV, csv).get(30, TimeUnit.SECONDS);
         List<String> rows = Files.readAllLines(csv);
