@@ -147,8 +147,12 @@ public final class CalibrationReport {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         double max = 0;
         for (double[] c : curves) for (double v : c) max = Math.max(max, v);
-        max *= 1.15;
-        axes(g, l, t, w - r, h - b, max, "mm", false);
+        // Runaway iterations (a frame gone slack) would flatten the rest: the axis stops at three
+        // times the first iteration's deflection and clipped points sit on the top edge.
+        double cap = 3 * curves.get(0)[0];
+        boolean clipped = max > cap;
+        max = Math.min(max, cap) * 1.15;
+        axes(g, l, t, w - r, h - b, max, clipped ? "mm (clipped)" : "mm", false);
         int n = curves.get(0).length;
         for (int k = 0; k < n; k++) {
             int x = (int) (l + (w - l - r) * k / (double) (n - 1));
@@ -160,10 +164,10 @@ public final class CalibrationReport {
             g.setColor(PALETTE[c % PALETTE.length]);
             double[] v = curves.get(c);
             for (int k = 0; k < n; k++) {
-                int x = (int) (l + (w - l - r) * k / (double) (n - 1)), y = (int) (h - b - (h - t - b) * v[k] / max);
+                int x = (int) (l + (w - l - r) * k / (double) (n - 1)), y = (int) (h - b - (h - t - b) * Math.min(v[k], max) / max);
                 g.fillOval(x - 3, y - 3, 6, 6);
                 if (k > 0) {
-                    int px = (int) (l + (w - l - r) * (k - 1) / (double) (n - 1)), py = (int) (h - b - (h - t - b) * v[k - 1] / max);
+                    int px = (int) (l + (w - l - r) * (k - 1) / (double) (n - 1)), py = (int) (h - b - (h - t - b) * Math.min(v[k - 1], max) / max);
                     g.drawLine(px, py, x, y);
                 }
             }
