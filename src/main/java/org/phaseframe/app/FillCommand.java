@@ -17,6 +17,8 @@ import org.phaseframe.io.AtomicFiles;
 import org.phaseframe.io.BadInputException;
 import org.phaseframe.io.Json;
 import org.phaseframe.io.ParticlesCsv;
+import org.phaseframe.io.Session;
+import org.phaseframe.io.SessionFile;
 import org.phaseframe.io.StructureJson;
 import org.phaseframe.io.VolumeLoader;
 import org.phaseframe.mesh.Mesh;
@@ -47,6 +49,12 @@ import org.phaseframe.structure.LoadCase;
  * the frame's positions with an independent containment test. Writes {@code DIR/report.json},
  * {@code DIR/particles.csv} and {@code DIR/frame.json}. Every argument and input is checked before
  * anything is written; {@code run SCENARIO.json} takes the same settings from a file.
+ *
+ * <p>{@code --save-session FILE} also saves the run as a session ({@link SessionFile}) at the very
+ * end: after a solid has been thawed back to its frozen geometry (the frame), so the session is in
+ * the liquid state with zero state steps and the liquid's starting temperature (in the gas state
+ * when neither liquid nor solid steps ran), with the supports as finally selected. {@code resume}
+ * continues it from there.
  */
 final class FillCommand implements Main.Command {
 
@@ -56,7 +64,7 @@ final class FillCommand implements Main.Command {
     static final Set<String> VALUED = Set.of("particles", "seed", "gas-steps", "temperature", "damping", "emitter", "out",
             "liquid-steps", "solid-steps", "force-law", "influence-steps", "force-factor", "boundary-reduction",
             "allowed-crossing-length", "min-radius-ratio", "fix-mesh-vertices", "supports", "supports-mode", "freeze-thaw",
-            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto");
+            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto", "save-session");
     static final Set<String> FLAGS = Set.of("repair");
 
     /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
@@ -113,6 +121,8 @@ final class FillCommand implements Main.Command {
         Set<String> formats = FrameOutputs.parseFormats(a.string("formats", "json"));
         Path outDir = Path.of(a.required("out"));
         if (Files.exists(outDir) && !Files.isDirectory(outDir)) throw new BadInputException(outDir + ": --out exists and is not a directory");
+        Path sessionFile = a.has("save-session") ? Path.of(a.string("save-session", "")) : null;
+        if (sessionFile != null && Files.isDirectory(sessionFile)) throw new BadInputException(sessionFile + ": --save-session is a directory");
 
         long t0 = System.nanoTime();
         VolumeLoader.Loaded vol = VolumeLoader.load(volumeFile, a.has("repair"));
@@ -345,6 +355,9 @@ final class FillCommand implements Main.Command {
         var written = FrameOutputs.write(frame, FrameAssembler.surfaceMembers(frame), results, cases, combos, formats, outDir);
         for (String note : written.notes()) err.println("fill: " + note);
         AtomicFiles.write(outDir.resolve("report.json"), Json.bytes(report));
+        if (sessionFile != null) {
+            SessionFile.save(sessionFile, new Session(volumeFile.getFileName().toString(), mesh.xyz(), mesh.triangles(), seed, sim));
+        }
         out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + sim.frame().memberCount()
                 + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness()) + " out=" + outDir);
         return 0;

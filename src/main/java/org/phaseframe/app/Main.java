@@ -35,6 +35,7 @@ public final class Main {
         Command command = switch (argv[0]) {
             case "fill" -> new FillCommand();
             case "run" -> new RunCommand();
+            case "resume" -> new ResumeCommand();
             case "tetrahedralize" -> new TetrahedralizeCommand();
             case "analyse" -> new AnalyseCommand();
             default -> null;
@@ -74,9 +75,15 @@ public final class Main {
                         --supports FILE.obj  --supports-mode liquid|both  --supports-auto bottom|none
                         --freeze-thaw N  --force-factor-power P  --section "CHS 88.9x5.0"
                         --stiffness EA (N)  --gravity g (m/s²)  --formats json,...  --repair
+                        --save-session FILE  (the session at the end: after the solid has
+                        thawed back to its frozen geometry, i.e. in the liquid state)
                   phaseframe run SCENARIO.json [--out DIR]
                       The same fill with its settings in a JSON file (keys = option names,
                       plus "volume").
+                  phaseframe resume SESSION --steps N --out DIR
+                      Continue a saved session (fill --save-session, or an earlier resume)
+                      for N steps of its current state, bit for bit as if it never stopped;
+                      writes DIR/session.phaseframe, DIR/particles.csv and DIR/report.json.
                   phaseframe tetrahedralize POINTS.csv --out TETS.csv [--repeat K] [--check]
                       Delaunay tetrahedralisation of points (one x,y,z per line, optional
                       header); writes one tetrahedron per line as 0-based indices i,j,k,l and

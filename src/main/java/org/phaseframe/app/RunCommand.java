@@ -25,7 +25,7 @@ import org.phaseframe.io.Json;
  */
 final class RunCommand implements Main.Command {
 
-    private static final Set<String> PATHS = Set.of("volume", "supports", "out");
+    private static final Set<String> PATHS = Set.of("volume", "supports", "out", "save-session");
 
     @Override
     public int run(List<String> words, PrintStream out, PrintStream err) throws Exception {

@@ -83,6 +83,64 @@ final class CrossingCache {
 
     long hits() { return hits; }
 
+    /** Number of slots (a power of two, at least 1024). */
+    int capacity() { return mask + 1; }
+
+    /** Writes the occupied slots (index, key, value, odometer sum, in slot order) into {@code st}. */
+    void exportTo(SimulationState st) {
+        int[] slots = new int[size];
+        long[] k = new long[size];
+        double[] v = new double[size], o = new double[size];
+        int c = 0;
+        for (int h = 0; h < keys.length; h++) {
+            if (keys[h] == EMPTY) continue;
+            slots[c] = h;
+            k[c] = keys[h];
+            v[c] = value[h];
+            o[c] = odometerSum[h];
+            c++;
+        }
+        if (c != size) throw new IllegalStateException("crossing cache holds " + c + " entries but counts " + size);
+        st.cacheCapacity = capacity();
+        st.cacheSlots = slots;
+        st.cacheKeys = k;
+        st.cacheValues = v;
+        st.cacheOdometers = o;
+        st.cacheHits = hits;
+        st.cacheMisses = misses;
+    }
+
+    /** A cache holding exactly the entries exported into {@code st}; IllegalArgumentException if they are inconsistent. */
+    static CrossingCache restore(SimulationState st) {
+        int cap = st.cacheCapacity;
+        if (cap < 1024 || Integer.bitCount(cap) != 1) throw new IllegalArgumentException("crossing cache capacity must be a power of two ≥ 1024, got " + cap);
+        int m = st.cacheSlots.length;
+        if (st.cacheKeys.length != m || st.cacheValues.length != m || st.cacheOdometers.length != m) {
+            throw new IllegalArgumentException("crossing cache arrays differ in length");
+        }
+        if (m > cap * 3L / 4 + 1) throw new IllegalArgumentException("crossing cache holds " + m + " entries, more than its capacity allows");
+        CrossingCache c = new CrossingCache(cap);
+        for (int e = 0; e < m; e++) {
+            int h = st.cacheSlots[e];
+            long key = st.cacheKeys[e];
+            if (h < 0 || h >= cap) throw new IllegalArgumentException("crossing cache slot " + h + " out of range");
+            if (key == EMPTY || c.keys[h] != EMPTY) throw new IllegalArgumentException("crossing cache slot " + h + " repeated or empty");
+            c.keys[h] = key;
+            c.value[h] = st.cacheValues[e];
+            c.odometerSum[h] = st.cacheOdometers[e];
+        }
+        for (int e = 0; e < m; e++) {
+            long key = st.cacheKeys[e];
+            if (c.find((int) (key >>> 32), (int) key) != st.cacheSlots[e]) {
+                throw new IllegalArgumentException("crossing cache entry in slot " + st.cacheSlots[e] + " is not where probing finds it");
+            }
+        }
+        c.size = m;
+        c.hits = st.cacheHits;
+        c.misses = st.cacheMisses;
+        return c;
+    }
+
     long misses() { return misses; }
 
     private static long mix(long z) {

@@ -693,4 +693,119 @@ public final class Simulation {
         topologyCurrent = false;
         frameCurrent = false;
     }
+
+    // ---------------------------------------------------------------------------------- sessions
+
+    /**
+     * A deep copy of this simulation's parameters, state, counters and hidden history (everything
+     * but the boundary, particles, generator and volume, which the caller saves itself; see
+     * {@link SimulationState} for the list). A simulation built on copies of those four, given this
+     * state with {@link #importState}, continues exactly as this one would: the same steps, bit for
+     * bit. Call between steps.
+     */
+    public SimulationState exportState() {
+        SimulationState s = new SimulationState();
+        s.gas = gas;
+        s.liquid = liquid;
+        s.solid = solid;
+        s.allowedCrossing = allowedCrossing;
+        s.minRadiusRatio = minRadiusRatio;
+        s.state = state;
+        s.steps = steps;
+        s.stateSteps = stateSteps;
+        s.bounces = bounces;
+        s.tetrahedralisationFailures = dtFailures;
+        s.crossingTests = crossingTests;
+        s.lastMeanStep = lastMeanStep;
+        s.liquidTemperature = liquidTemperature;
+        s.solidSettled = solidSettled;
+        s.faceHit = faceHit.clone();
+        s.surfaceDistance = surfaceDistance.clone();
+        s.slack = slack.clone();
+        s.surfaceAge = surfaceAge;
+        s.odometer = odometer.clone();
+        crossingCache.exportTo(s);
+        s.springCount = springCount;
+        s.springs = springs.clone();
+        s.rest = rest.clone();
+        s.strain = strain.clone();
+        s.mass = mass.clone();
+        s.frozen = frozen.clone();
+        s.particleStrain = particleStrain.clone();
+        s.solidFixed = solidFixed.clone();
+        s.solidDt = solidDt;
+        s.maxDeflection = maxDeflection;
+        s.lastKinetic = lastKinetic;
+        return s;
+    }
+
+    /**
+     * Replaces this simulation's parameters, state, counters and history with copies of {@code s}
+     * (from {@link #exportState()}, typically of a saved session), for the current particles.
+     * Everything is checked first: on an IllegalArgumentException (a null field, an array of the
+     * wrong length, a spring naming no particle, an inconsistent cache) nothing has changed. The
+     * tetrahedralisation and frame are rebuilt on demand from the positions.
+     */
+    public void importState(SimulationState s) {
+        int n = particles.size();
+        if (s.gas == null || s.liquid == null || s.solid == null || s.state == null) throw new IllegalArgumentException("parameters and state are required");
+        if (!(s.allowedCrossing >= 0) || !Double.isFinite(s.allowedCrossing) || !(s.minRadiusRatio >= 0 && s.minRadiusRatio <= 1.0 / 3)) {
+            throw new IllegalArgumentException("invalid filter: allowed crossing " + s.allowedCrossing + ", minimum r/R " + s.minRadiusRatio);
+        }
+        if (s.steps < 0 || s.stateSteps < 0 || s.bounces < 0) throw new IllegalArgumentException("negative step or bounce count");
+        if (s.faceHit == null || s.faceHit.length != faceHit.length) {
+            throw new IllegalArgumentException("faces hit: " + (s.faceHit == null ? "missing" : s.faceHit.length + " flags") + " for " + faceHit.length + " faces");
+        }
+        if (s.surfaceDistance == null || s.slack == null || s.odometer == null) throw new IllegalArgumentException("liquid history arrays are required");
+        if (s.surfaceDistance.length != s.slack.length) throw new IllegalArgumentException("surface distances and slack differ in length");
+        if (s.cacheSlots == null || s.cacheKeys == null || s.cacheValues == null || s.cacheOdometers == null) throw new IllegalArgumentException("crossing cache arrays are required");
+        CrossingCache cache = CrossingCache.restore(s);
+        if (s.springs == null || s.rest == null || s.strain == null || s.mass == null || s.frozen == null || s.particleStrain == null || s.solidFixed == null) {
+            throw new IllegalArgumentException("solid arrays are required");
+        }
+        if (s.springCount < 0 || s.springs.length < 2L * s.springCount || s.rest.length < s.springCount || s.strain.length < s.springCount) {
+            throw new IllegalArgumentException("spring arrays too short for " + s.springCount + " springs");
+        }
+        if (s.mass.length != s.particleStrain.length || s.mass.length != s.solidFixed.length) throw new IllegalArgumentException("node arrays differ in length");
+        if (s.state == State.SOLID) {
+            if (s.mass.length < n || s.frozen.length < 3L * n) throw new IllegalArgumentException("solid node arrays too short for " + n + " particles");
+            for (int k = 0; k < 2 * s.springCount; k++) {
+                if (s.springs[k] < 0 || s.springs[k] >= n) throw new IllegalArgumentException("spring " + k / 2 + " names particle " + s.springs[k] + " of " + n);
+            }
+            if (!(s.solidDt > 0)) throw new IllegalArgumentException("solid time step must be positive, got " + s.solidDt);
+        }
+        gas = s.gas;
+        liquid = s.liquid;
+        solid = s.solid;
+        allowedCrossing = s.allowedCrossing;
+        minRadiusRatio = s.minRadiusRatio;
+        state = s.state;
+        steps = s.steps;
+        stateSteps = s.stateSteps;
+        bounces = s.bounces;
+        dtFailures = s.tetrahedralisationFailures;
+        crossingTests = s.crossingTests;
+        lastMeanStep = s.lastMeanStep;
+        liquidTemperature = s.liquidTemperature;
+        solidSettled = s.solidSettled;
+        System.arraycopy(s.faceHit, 0, faceHit, 0, faceHit.length);
+        surfaceDistance = s.surfaceDistance.clone();
+        slack = s.slack.clone();
+        surfaceAge = s.surfaceAge;
+        odometer = s.odometer.clone();
+        crossingCache = cache;
+        springCount = s.springCount;
+        springs = s.springs.clone();
+        rest = s.rest.clone();
+        strain = s.strain.clone();
+        mass = s.mass.clone();
+        frozen = s.frozen.clone();
+        particleStrain = s.particleStrain.clone();
+        solidFixed = s.solidFixed.clone();
+        solidDt = s.solidDt;
+        maxDeflection = s.maxDeflection;
+        lastKinetic = s.lastKinetic;
+        topologyCurrent = false;
+        frameCurrent = false;
+    }
 }
