@@ -1,6 +1,9 @@
 package org.phaseframe.io;
 
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.StreamReadConstraints;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -64,6 +67,13 @@ public final class SessionFile {
 
     private static final Set<String> KEYS = Set.of("format", "version", "volume", "state", "steps", "particles", "seed",
             "payloadBytes", "payloadSha256", "payload");
+
+    /** Largest payload saved or read (bytes): its base64 must fit one Java string (about 5 million particles). */
+    public static final int MAX_PAYLOAD = 1_200_000_000;
+
+    /** A reader without Jackson's default 20-million-character string limit (the payload is one string). */
+    private static final ObjectMapper READER = new ObjectMapper(JsonFactory.builder()
+            .streamReadConstraints(StreamReadConstraints.builder().maxStringLength(Integer.MAX_VALUE).build()).build());
 
     private SessionFile() {}
 
@@ -140,6 +150,7 @@ public final class SessionFile {
         o.f64s("solid.scalars", new double[] {st.solidDt, st.maxDeflection, st.lastKinetic});
         o.str("end", "end");
         byte[] payload = o.bytes();
+        if (payload.length > MAX_PAYLOAD) throw new IllegalStateException("session too large to save: " + payload.length + " bytes (at most " + MAX_PAYLOAD + ")");
         Map<String, Object> doc = new LinkedHashMap<>();
         doc.put("format", FORMAT);
         doc.put("version", VERSION);
@@ -183,8 +194,8 @@ public final class SessionFile {
 
     private static Session decodeOrThrow(byte[] bytes) throws Refused {
         JsonNode doc;
-        try (com.fasterxml.jackson.core.JsonParser parser = Json.mapper().createParser(bytes)) {
-            doc = Json.mapper().readTree(parser);
+        try (com.fasterxml.jackson.core.JsonParser parser = READER.createParser(bytes)) {
+            doc = READER.readTree(parser);
             if (doc != null && parser.nextToken() != null) throw new Refused("corrupt session: content after the JSON object");
         } catch (IOException e) {
             String m = e instanceof com.fasterxml.jackson.core.JsonProcessingException j ? j.getOriginalMessage() : e.getMessage();
@@ -351,8 +362,8 @@ public final class SessionFile {
         private void room(long bytes) {
             if (buf.remaining() >= bytes) return;
             long need = buf.position() + bytes;
-            if (need > Integer.MAX_VALUE - 16) throw new IllegalStateException("session too large to save (" + need + " bytes)");
-            int cap = (int) Math.min(Integer.MAX_VALUE - 16, Math.max(need, 2L * buf.capacity()));
+            if (need > MAX_PAYLOAD) throw new IllegalStateException("session too large to save (" + need + " bytes)");
+            int cap = (int) Math.min(MAX_PAYLOAD + 3L, Math.max(need, 2L * buf.capacity()));
             ByteBuffer b = ByteBuffer.allocate(cap).order(ByteOrder.LITTLE_ENDIAN);
             buf.flip();
             b.put(buf);

@@ -290,6 +290,16 @@ class SessionFileTest {
     }
 
     @Test
+    void largeSessionsLoad() throws Exception {
+        // A payload whose base64 is longer than Jackson's default 20-million-character string limit.
+        Session s = sample();
+        Session big = new Session("v".repeat(16_000_000), s.meshXyz(), s.meshTriangles(), s.seed(), s.simulation());
+        Session t = SessionFile.decode("big", SessionFile.encode(big));
+        assertEquals(big.volumeName(), t.volumeName());
+        assertStateEquals(s.simulation().exportState(), t.simulation().exportState());
+    }
+
+    @Test
     void differentSeedsGiveDifferentSessions() throws Exception {
         assertNotEquals(Arrays.toString(SessionFile.encode(start(1))), Arrays.toString(SessionFile.encode(start(2))));
     }
