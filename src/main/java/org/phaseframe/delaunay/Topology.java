@@ -32,8 +32,9 @@ public final class Topology {
     private boolean[] hidden = new boolean[0];
 
     // scratch
-    private int[] incStart = new int[0];
-    private int[] incidence = new int[0];
+    private int[] bucketStart = new int[0];
+    private int[] bucket = new int[0];
+    private int[] lowCount = new int[0];
     private int[] visited = new int[0];
     private int visitStamp;
 
@@ -51,82 +52,105 @@ public final class Topology {
      */
     public void build(int[] tets, int tetCount, int n) {
         this.n = n;
-        if (incStart.length < n + 1) {
-            incStart = new int[n + 1];
+        if (bucketStart.length < n + 1) {
+            bucketStart = new int[n + 1];
             offsets = new int[n + 1];
             visited = new int[n];
+            lowCount = new int[n + 1];
         }
-        if (incidence.length < 4 * tetCount) incidence = new int[4 * tetCount + (tetCount >> 2)];
-        // vertex -> tetrahedra incidence (CSR)
-        Arrays.fill(incStart, 0, n + 1, 0);
-        for (int k = 0; k < 4 * tetCount; k++) incStart[tets[k] + 1]++;
-        for (int v = 0; v < n; v++) incStart[v + 1] += incStart[v];
-        // fill using offsets[] as cursors
-        System.arraycopy(incStart, 0, offsets, 0, n);
-        for (int k = 0; k < 4 * tetCount; k++) incidence[offsets[tets[k]]++] = k >> 2;
-        // count neighbours per vertex
+        int slotsNeeded = 6 * tetCount;
+        if (bucket.length < slotsNeeded) bucket = new int[slotsNeeded + (slotsNeeded >> 3)];
+        // 1. bucket the 6 edges of every tetrahedron by their lower endpoint (counting sort):
+        //    bucketStart[lo] .. bucketStart[lo + 1] then holds the upper endpoints, with repeats
+        int[] start = bucketStart, bucket = this.bucket;
+        Arrays.fill(start, 0, n + 1, 0);
+        for (int o = 0; o < 4 * tetCount; o += 4) {
+            int a = tets[o], b = tets[o + 1], c = tets[o + 2], d = tets[o + 3];
+            start[Math.min(a, b) + 1]++;
+            start[Math.min(a, c) + 1]++;
+            start[Math.min(a, d) + 1]++;
+            start[Math.min(b, c) + 1]++;
+            start[Math.min(b, d) + 1]++;
+            start[Math.min(c, d) + 1]++;
+        }
+        for (int v = 0; v < n; v++) start[v + 1] += start[v];
+        int[] cursor = offsets; // scratch until step 3
+        System.arraycopy(start, 0, cursor, 0, n);
+        for (int o = 0; o < 4 * tetCount; o += 4) {
+            int a = tets[o], b = tets[o + 1], c = tets[o + 2], d = tets[o + 3];
+            bucket[cursor[Math.min(a, b)]++] = Math.max(a, b);
+            bucket[cursor[Math.min(a, c)]++] = Math.max(a, c);
+            bucket[cursor[Math.min(a, d)]++] = Math.max(a, d);
+            bucket[cursor[Math.min(b, c)]++] = Math.max(b, c);
+            bucket[cursor[Math.min(b, d)]++] = Math.max(b, d);
+            bucket[cursor[Math.min(c, d)]++] = Math.max(c, d);
+        }
+        // 2. per lower endpoint: drop repeats (stamp), insertion-sort the few upper endpoints and
+        //    append them as edges — which are thereby in (i, j) order; count lower neighbours
+        int maxEdges = slotsNeeded; // upper bound, every bucket entry unique
+        if (edges.length < 2 * Math.min(maxEdges, 8 * n + 64)) {
+            int cap = Math.min(maxEdges, 8 * n + 64);
+            edges = new int[2 * cap];
+            hidden = new boolean[cap];
+        }
         Arrays.fill(visited, 0, n, -1);
-        offsets[0] = 0;
+        Arrays.fill(lowCount, 0, n + 1, 0);
+        int e = 0;
         for (int v = 0; v < n; v++) {
-            int deg = 0;
-            for (int s = incStart[v]; s < incStart[v + 1]; s++) {
-                int o = 4 * incidence[s];
-                for (int i = 0; i < 4; i++) {
-                    int w = tets[o + i];
-                    if (w != v && visited[w] != v) { visited[w] = v; deg++; }
+            int first = e;
+            for (int s = start[v], end = start[v + 1]; s < end; s++) {
+                int w = bucket[s];
+                if (visited[w] == v) continue;
+                visited[w] = v;
+                if (2 * e + 2 > edges.length) growEdges(e);
+                // insertion into the sorted run edges[2*first+1], edges[2*first+3], ...
+                int k = e;
+                while (k > first && edges[2 * k - 1] > w) {
+                    edges[2 * k + 1] = edges[2 * k - 1];
+                    k--;
                 }
+                edges[2 * k + 1] = w;
+                edges[2 * e] = v;
+                lowCount[w]++;
+                e++;
             }
-            offsets[v + 1] = offsets[v] + deg;
         }
-        int total = offsets[n];
+        edgeCount = e;
+        // 3. CSR: point p lists its lower neighbours (ascending, in edge order) then its upper ones
+        int total = 2 * e;
         if (adjacency.length < total) {
             adjacency = new int[total + (total >> 3)];
             adjacencyEdge = new int[adjacency.length];
         }
-        Arrays.fill(visited, 0, n, -1);
-        for (int v = 0; v < n; v++) {
-            int at = offsets[v];
-            for (int s = incStart[v]; s < incStart[v + 1]; s++) {
-                int o = 4 * incidence[s];
-                for (int i = 0; i < 4; i++) {
-                    int w = tets[o + i];
-                    if (w != v && visited[w] != v) { visited[w] = v; adjacency[at++] = w; }
-                }
-            }
-            Arrays.sort(adjacency, offsets[v], at);
+        int[] upCount = visited; // reuse as scratch
+        Arrays.fill(upCount, 0, n, 0);
+        for (int k = 0; k < e; k++) upCount[edges[2 * k]]++;
+        offsets[0] = 0;
+        for (int v = 0; v < n; v++) offsets[v + 1] = offsets[v] + lowCount[v] + upCount[v];
+        // lowCount becomes the cursor of each point's lower part
+        for (int v = 0; v < n; v++) lowCount[v] = offsets[v];
+        for (int k = 0; k < e; k++) {
+            int lo = edges[2 * k], hi = edges[2 * k + 1];
+            int at = lowCount[hi]++;
+            adjacency[at] = lo;
+            adjacencyEdge[at] = k;
         }
-        // edges (i < j) in (i, j) order, and the edge index of every adjacency entry
-        edgeCount = total / 2;
-        if (edges.length < 2 * edgeCount) {
-            edges = new int[2 * edgeCount + (edgeCount >> 2)];
-            hidden = new boolean[edgeCount + (edgeCount >> 3)];
-        }
-        int e = 0;
-        for (int v = 0; v < n; v++) {
-            for (int s = offsets[v]; s < offsets[v + 1]; s++) {
-                int w = adjacency[s];
-                if (w > v) {
-                    edges[2 * e] = v;
-                    edges[2 * e + 1] = w;
-                    adjacencyEdge[s] = e++;
-                }
-            }
-        }
-        for (int v = 0; v < n; v++) {
-            for (int s = offsets[v]; s < offsets[v + 1]; s++) {
-                int w = adjacency[s];
-                if (w < v) adjacencyEdge[s] = edgeIndexAbove(w, v);
-            }
+        // upper parts: lowCount[v] now points just past v's lower part; edges of v are consecutive
+        for (int k = 0; k < e; k++) {
+            int lo = edges[2 * k];
+            int at = lowCount[lo]++;
+            adjacency[at] = edges[2 * k + 1];
+            adjacencyEdge[at] = k;
         }
         Arrays.fill(hidden, 0, edgeCount, false);
         Arrays.fill(visited, 0, n, 0);
         visitStamp = 0;
     }
 
-    /** Edge index of (lo, hi), lo &lt; hi, from lo's adjacency entry. */
-    private int edgeIndexAbove(int lo, int hi) {
-        int s = Arrays.binarySearch(adjacency, offsets[lo], offsets[lo + 1], hi);
-        return adjacencyEdge[s];
+    private void growEdges(int e) {
+        int cap = Math.max(2 * e + 2, edges.length + (edges.length >> 1)) / 2 + 1;
+        edges = Arrays.copyOf(edges, 2 * cap);
+        hidden = Arrays.copyOf(hidden, cap);
     }
 
     /** Number of points the topology was built over. */

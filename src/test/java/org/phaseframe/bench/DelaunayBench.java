@@ -14,11 +14,13 @@ import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.TearDown;
 import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.delaunay.Topology;
 import org.phaseframe.geom.Predicates;
 
 /**
  * Delaunay build throughput on uniform random points in the unit cube (single thread), and the
- * rebuild of a moving 5,000-point set reusing one {@link Delaunay}. Points/s = n / (ms/op) × 1000.
+ * rebuild of a moving 5,000-point set reusing one {@link Delaunay}, and the {@link Topology} (edge graph
+ * + CSR) built from a 5,000-point tetrahedralisation, as after every liquid step. Points/s = n / (ms/op) × 1000.
  * Run: {@code bench/run DelaunayBench -f 1 -wi 2 -i 3}.
  */
 @BenchmarkMode(Mode.AverageTime)
@@ -88,5 +90,29 @@ public class DelaunayBench {
     public int rebuild5000(Moving s) {
         s.d.build(s.xyz, s.n);
         return s.d.tetrahedronCount();
+    }
+
+    @State(Scope.Benchmark)
+    public static class Graph {
+        final int n = 5000;
+        Delaunay d;
+        Topology t;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            SplittableRandom r = new SplittableRandom(7);
+            double[] xyz = new double[3 * n];
+            for (int i = 0; i < xyz.length; i++) xyz[i] = r.nextDouble();
+            d = new Delaunay();
+            d.build(xyz, n);
+            t = new Topology();
+            t.build(d);
+        }
+    }
+
+    @Benchmark
+    public int topology5000(Graph s) {
+        s.t.build(s.d);
+        return s.t.edgeCount();
     }
 }
