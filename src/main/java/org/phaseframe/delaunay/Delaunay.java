@@ -110,6 +110,11 @@ public final class Delaunay {
     private int[] bFace = new int[64];
     private int[] bNew = new int[64];
     private int bLen;
+    /** Linking hash table: edge key, (new tetrahedron, face) as 4t+k, and the insertion stamp. */
+    private long[] hKey = new long[0];
+    private int[] hVal = new int[0];
+    private int[] hStamp = new int[0];
+    private int hStampNow;
 
     // compact result
     private int tetCount;
@@ -303,25 +308,39 @@ public final class Delaunay {
 
     /** Hilbert index of a cell (Skilling, "Programming the Hilbert curve", 2004), 3·bits bits. */
     static long hilbert3(long x, long y, long z, int bits) {
-        long m = 1L << (bits - 1);
+        // branch-free form of Skilling's loops (the bit tests become masks): same values
         // inverse undo
-        for (long q = m; q > 1; q >>= 1) {
-            long p = q - 1;
-            if ((x & q) != 0) x ^= p;                                  // i = 0
-            if ((y & q) != 0) x ^= p; else { long t = (x ^ y) & p; x ^= t; y ^= t; }
-            if ((z & q) != 0) x ^= p; else { long t = (x ^ z) & p; x ^= t; z ^= t; }
+        for (int b = bits - 1; b > 0; b--) {
+            long p = (1L << b) - 1;
+            x ^= p & -((x >>> b) & 1);                                 // i = 0
+            long my = -((y >>> b) & 1);                                // i = 1: invert or exchange
+            long t = (x ^ y) & p & ~my;
+            x ^= (p & my) | t;
+            y ^= t;
+            long mz = -((z >>> b) & 1);                                // i = 2
+            t = (x ^ z) & p & ~mz;
+            x ^= (p & mz) | t;
+            z ^= t;
         }
         // Gray encode
         y ^= x;
         z ^= y;
         long t = 0;
-        for (long q = m; q > 1; q >>= 1) if ((z & q) != 0) t ^= q - 1;
+        for (int b = bits - 1; b > 0; b--) t ^= ((1L << b) - 1) & -((z >>> b) & 1);
         x ^= t; y ^= t; z ^= t;
-        long h = 0;
-        for (int b = bits - 1; b >= 0; b--) {
-            h = (h << 3) | (((x >>> b) & 1) << 2) | (((y >>> b) & 1) << 1) | ((z >>> b) & 1);
-        }
-        return h;
+        // interleave (x, y, z) bit by bit, most significant first
+        long mask = (1L << bits) - 1;
+        return (spread3(x & mask) << 2) | (spread3(y & mask) << 1) | spread3(z & mask);
+    }
+
+    /** The low 21 bits of v moved to bit positions 0, 3, 6, … (magic-number bit spreading). */
+    private static long spread3(long v) {
+        v = (v | v << 32) & 0x1f00000000ffffL;
+        v = (v | v << 16) & 0x1f0000ff0000ffL;
+        v = (v | v << 8) & 0x100f00f00f00f00fL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3L;
+        v = (v | v << 2) & 0x1249249249249249L;
+        return v;
     }
 
     // ------------------------------------------------------------------ mesh slots
@@ -532,35 +551,10 @@ public final class Delaunay {
             if (m[oc] != INFINITE && m[oc + 1] != INFINITE && m[oc + 2] != INFINITE && m[oc + 3] != INFINITE
                     || m[oc + j] == INFINITE) lastFinite = nt;
         }
-        // link the new tetrahedra to each other: the neighbour of new tetrahedron (c, j) across its
-        // face opposite k is found by rotating around the edge of c other than j, k inside the cavity
-        for (int b = 0; b < bLen; b++) {
-            int c = bTet[b], j = bFace[b], nt = bNew[b];
-            int o = 8 * nt;
-            for (int k = 0; k < 4; k++) {
-                if (k == j || m[4 + o + k] >= 0) continue;
-                int cur = c, z = m[8 * c + k], other = m[8 * c + j];
-                for (int guard = 0; ; guard++) {
-                    int oc = 8 * cur;
-                    int pz = slotOf(m, oc, z);
-                    int nxt = m[4 + oc + pz];
-                    if (mark[nxt] != IN) {
-                        // nxt is the new tetrahedron on boundary face (cur, pz); its face {v, edge} is opposite 'other'
-                        int on = 8 * nxt;
-                        int po = slotOf(m, on, other);
-                        m[4 + o + k] = nxt;
-                        m[4 + on + po] = nt;
-                        break;
-                    }
-                    int on = 8 * nxt;
-                    int w = m[on + slotOf(m, 4 + on, cur)];
-                    z = other;
-                    other = w;
-                    cur = nxt;
-                    if (guard > cavityLen) throw new TriangulationException(orig[v], "edge rotation did not leave the cavity");
-                }
-            }
-        }
+        // link the new tetrahedra to each other: the face of new tetrahedron (c, j) opposite k holds
+        // v and an edge of the cavity boundary, and exactly one other new tetrahedron has that edge;
+        // pair them through a small hash table keyed by the edge (stamped, never cleared)
+        linkNew(v);
         for (int k = 0; k < cavityLen; k++) {
             int c = cavity[k];
             m[8 * c] = DEAD;
@@ -568,6 +562,58 @@ public final class Delaunay {
             free[freeTop++] = c;
         }
         if (lastFinite >= 0) last = lastFinite;
+    }
+
+    /** Links the bLen new tetrahedra of the star of v to each other (see {@link #insert}). */
+    private void linkNew(int v) {
+        int need = 4 * bLen;
+        if (hKey.length < need) {
+            int cap = Integer.highestOneBit(need - 1) << 1;
+            hKey = new long[cap];
+            hVal = new int[cap];
+            hStamp = new int[cap];
+            hStampNow = 0;
+        }
+        if (++hStampNow == Integer.MAX_VALUE) {
+            Arrays.fill(hStamp, 0);
+            hStampNow = 1;
+        }
+        int stamp = hStampNow;
+        int mask = hKey.length - 1;
+        int shift = 64 - Integer.numberOfTrailingZeros(hKey.length);
+        int open = 0;
+        for (int b = 0; b < bLen; b++) {
+            int j = bFace[b], nt = bNew[b];
+            int o = 8 * nt;
+            for (int k = 0; k < 4; k++) {
+                if (k == j) continue;
+                int p = 0;
+                while (p == j || p == k) p++;
+                int q = 6 - j - k - p;
+                int x = m[o + p] + 1, y = m[o + q] + 1; // INFINITE (−1) becomes 0
+                long key = x < y ? ((long) x << 32) | y : ((long) y << 32) | x;
+                int h = (int) ((key * 0x9E3779B97F4A7C15L) >>> shift);
+                while (true) {
+                    if (hStamp[h] != stamp) {
+                        hStamp[h] = stamp;
+                        hKey[h] = key;
+                        hVal[h] = 4 * nt + k;
+                        open++;
+                        break;
+                    }
+                    if (hKey[h] == key) {
+                        int other = hVal[h];
+                        m[4 + o + k] = other >> 2;
+                        m[4 + 8 * (other >> 2) + (other & 3)] = nt;
+                        hKey[h] = -1; // matched: no third face has this edge
+                        open--;
+                        break;
+                    }
+                    h = (h + 1) & mask;
+                }
+            }
+        }
+        if (open != 0) throw new TriangulationException(orig[v], open + " faces of the new tetrahedra found no neighbour");
     }
 
     /** Position (0..3) of x among a[o..o+3], assuming it is there; branch-free. */
