@@ -127,6 +127,13 @@ public final class Boundary {
     private final long[] surf;
     /** Bit per cell: the (face-free) cell lies inside the fillable region. */
     private final long[] inside;
+    /** Per word of {@link #surf}: the number of marked cells before it (the rank of its first bit). */
+    private final int[] cellRank;
+    /** Cell -> face lists (CSR over the marked cells in rank order): the slots of the faces that
+     *  marked cell r are {@code cellFace[cellStart[r] .. cellStart[r + 1])}, ascending. */
+    private final int[] cellStart, cellFace;
+    /** Whether short segments may walk the grid (the weld pad dwarfs the walk's round-off). */
+    private final boolean gridWalk;
     private final AtomicLong bounceLimitHits = new AtomicLong();
     private final AtomicLong containsRecasts = new AtomicLong();
 
@@ -155,6 +162,9 @@ public final class Boundary {
         this.gwords = g.words;
         this.surf = g.surf;
         this.inside = new long[g.surf.length];
+        this.cellRank = g.rank;
+        this.cellStart = g.cellStart;
+        this.cellFace = g.cellFace;
         this.tol = tol;
         this.faceCount = faceCount;
         this.td = td;
@@ -166,6 +176,9 @@ public final class Boundary {
             for (int k = 0; k < 9; k++) m = Math.max(m, Math.abs(td[TS * i + TV + k]));
         }
         this.maxAbs = m;
+        // The walk's cell and crossing-parameter round-off is a few ulps of the coordinates
+        // involved (the mesh's plus a short segment's extent); the face lists are padded by weld.
+        this.gridWalk = tol.weld() >= 0x1p-36 * (m + (g.nx + g.ny + g.nz) * g.h);
         this.cen = cen;
         this.faceOf = faceOf;
         this.bb = bb;
@@ -184,13 +197,17 @@ public final class Boundary {
     }
 
     /** Grid geometry handed from the builder. */
-    private record Grid(double h, double x, double y, double z, int nx, int ny, int nz, int words, long[] surf) {}
+    private record Grid(double h, double x, double y, double z, int nx, int ny, int nz, int words, long[] surf,
+                        int[] rank, int[] cellStart, int[] cellFace) {}
 
     /** For sizing the grid only: an extent below this fraction of the largest counts as this fraction. */
     private static final double GRID_FLAT_FLOOR = 1e-3;
 
     /** Segments whose box is longer than this many grid cells (summed over the axes) also get the slab test. */
     private static final double SLAB_CELLS = 12;
+
+    /** Segments whose box spans at most this many grid cells (summed over the axes) walk the grid instead of the BVH. */
+    private static final double WALK_CELLS = 16;
 
     /** Largest number of grid rows a segment's box may span for the grid filter to be tried. */
     private static final int GRID_MAX_ROWS = 64;
@@ -346,8 +363,13 @@ public final class Boundary {
     public int firstHit(double px, double py, double pz, double qx, double qy, double qz, double[] out) {
         double dx = qx - px, dy = qy - py, dz = qz - pz;
         if (dx == 0 && dy == 0 && dz == 0) return -1;
+        // the grid answers most short segments before the thread's scratch is even looked up
+        double ex = px + dx, ey = py + dy, ez = pz + dz; // the end as hitCore computes it
+        if (gridClear(Math.min(px, ex), Math.min(py, ey), Math.min(pz, ez), Math.max(px, ex), Math.max(py, ey), Math.max(pz, ez))) {
+            return -1;
+        }
         Scratch s = scratch.get();
-        int slot = hitCore(px, py, pz, dx, dy, dz, 0, 1, s);
+        int slot = hitCore(px, py, pz, dx, dy, dz, 0, 1, true, s);
         if (slot < 0) return -1;
         double t = clamp01(s.hit[0]);
         out[0] = t;
@@ -362,7 +384,17 @@ public final class Boundary {
      * unclamped t into s.hit[0].
      */
     private int hitCore(double px, double py, double pz, double dx, double dy, double dz,
-                        double tmin, double tmax, Scratch s) {
+                        double tmin, double tmax, boolean gridChecked, Scratch s) {
+        // the segment's bounding box over [tmin, tmax] (for the grid and for box overlap)
+        double sx0 = px + tmin * dx, sx1 = px + tmax * dx, sy0 = py + tmin * dy, sy1 = py + tmax * dy;
+        double sz0 = pz + tmin * dz, sz1 = pz + tmax * dz;
+        double lox = Math.min(sx0, sx1), hix = Math.max(sx0, sx1);
+        double loy = Math.min(sy0, sy1), hiy = Math.max(sy0, sy1);
+        double loz = Math.min(sz0, sz1), hiz = Math.max(sz0, sz1);
+        if (!gridChecked && gridClear(lox, loy, loz, hix, hiy, hiz)) {
+            s.hit[0] = tmax;
+            return -1;
+        }
         // Watertight shear (Woop et al. 2013): kz = dominant axis, kx/ky swapped to keep handedness.
         double adx = Math.abs(dx), ady = Math.abs(dy), adz = Math.abs(dz);
         int kz = adx >= ady ? (adx >= adz ? 0 : 2) : (ady >= adz ? 1 : 2);
@@ -383,6 +415,14 @@ public final class Boundary {
             if (dk >= 0) { x0 = 1; x1 = 0; x2 = -dx * sz; y0 = 0; y1 = 1; y2 = -dy * sz; }
             else { x0 = 0; x1 = 1; x2 = -dy * sz; y0 = 1; y1 = 0; y2 = -dx * sz; }
         }
+        // Prefilter margin: the weld margin plus the error of using float planes, at most 2^-24
+        // relative per component, times the magnitudes involved (point, offset, direction), doubled.
+        final double slack = planeSlack + 0x1p-22 * (Math.abs(px) + Math.abs(py) + Math.abs(pz) + maxAbs
+                + (Math.abs(tmin) + Math.abs(tmax)) * (Math.abs(dx) + Math.abs(dy) + Math.abs(dz)));
+        // Short segments walk the grid cells they pass through and test those cells' faces.
+        if (gridWalk && hix - lox + (hiy - loy) + (hiz - loz) <= WALK_CELLS * gh) {
+            return walk(px, py, pz, dx, dy, dz, tmin, tmax, x0, x1, x2, y0, y1, y2, z0, z1, z2, slack, s);
+        }
         // Slab inverses; a zero component gets a huge finite inverse so that no 0 * inf = NaN arises.
         double ix = dx == 0 ? Double.MAX_VALUE : 1.0 / dx;
         double iy = dy == 0 ? Double.MAX_VALUE : 1.0 / dy;
@@ -391,10 +431,6 @@ public final class Boundary {
         int fx = 3 - nx, fy = 5 - ny, fz = 7 - nz;
         // the same slabs, relative to the box corner order: pre-multiplied origin
         double ox = px * ix, oy = py * iy, oz = pz * iz;
-        // Prefilter margin: the weld margin plus the error of using float planes, at most 2^-24
-        // relative per component, times the magnitudes involved (point, offset, direction), doubled.
-        final double slack = planeSlack + 0x1p-22 * (Math.abs(px) + Math.abs(py) + Math.abs(pz) + maxAbs
-                + (Math.abs(tmin) + Math.abs(tmax)) * (Math.abs(dx) + Math.abs(dy) + Math.abs(dz)));
         final float[] pl = this.pl;
 
         final int[] bb = this.bb;
@@ -403,16 +439,6 @@ public final class Boundary {
         double[] tstack = s.tstack;
         int best = -1;
         double bestT = tmax;
-        // the segment's bounding box over [tmin, bestT], as floats rounded outward (for box overlap)
-        double sx0 = px + tmin * dx, sx1 = px + tmax * dx, sy0 = py + tmin * dy, sy1 = py + tmax * dy;
-        double sz0 = pz + tmin * dz, sz1 = pz + tmax * dz;
-        double lox = Math.min(sx0, sx1), hix = Math.max(sx0, sx1);
-        double loy = Math.min(sy0, sy1), hiy = Math.max(sy0, sy1);
-        double loz = Math.min(sz0, sz1), hiz = Math.max(sz0, sz1);
-        if (gridClear(lox, loy, loz, hix, hiy, hiz)) {
-            s.hit[0] = bestT;
-            return -1;
-        }
         // Short segments (box within a few grid cells, i.e. a few triangle sizes): the box overlap
         // test alone is nearly as tight as the slab test and has no unpredictable branches.
         boolean slab = hix - lox + (hiy - loy) + (hiz - loz) > SLAB_CELLS * gh;
@@ -518,6 +544,108 @@ public final class Boundary {
             sp--;
             node = stack[sp];
             nodeT = tstack[sp];
+        }
+        s.hit[0] = bestT;
+        return best;
+    }
+
+    /**
+     * {@link #hitCore} for short segments: a 3D DDA (Amanatides and Woo 1987) through the grid
+     * cells along o + t d, t in [tmin, tmax], testing the faces listed for each marked cell with
+     * the same plane prefilter and the same watertight test as the BVH leaves. The walk stops after
+     * the first cell whose exit parameter is at or beyond the best hit so far. Every face comes
+     * within weld of each cell it is listed in, and every cell within weld of a face lists it, so
+     * the walk's round-off (far below weld, see {@link #gridWalk}) never drops a face that the
+     * segment crosses. Cells outside the grid hold no face: the walk ends when it leaves the grid.
+     */
+    private int walk(double px, double py, double pz, double dx, double dy, double dz, double tmin, double tmax,
+                     double x0, double x1, double x2, double y0, double y1, double y2,
+                     double z0, double z1, double z2, double slack, Scratch s) {
+        final float[] pl = this.pl;
+        final double[] td = this.td;
+        final long[] surf = this.surf;
+        final int[] rank = this.cellRank, cellStart = this.cellStart, cellFace = this.cellFace;
+        final double h = gh;
+        int i = cellIndex(px + tmin * dx, gx, gnx), j = cellIndex(py + tmin * dy, gy, gny);
+        int k = cellIndex(pz + tmin * dz, gz, gnz);
+        int si = dx > 0 ? 1 : -1, sj = dy > 0 ? 1 : -1, sk = dz > 0 ? 1 : -1;
+        double ix = 1.0 / dx, iy = 1.0 / dy, iz = 1.0 / dz;
+        // parameter of the next cell wall on each axis (+inf on an axis the segment runs parallel to)
+        double tx = dx == 0 ? Double.POSITIVE_INFINITY : (gx + (dx > 0 ? i + 1 : i) * h - px) * ix;
+        double ty = dy == 0 ? Double.POSITIVE_INFINITY : (gy + (dy > 0 ? j + 1 : j) * h - py) * iy;
+        double tz = dz == 0 ? Double.POSITIVE_INFINITY : (gz + (dz > 0 ? k + 1 : k) * h - pz) * iz;
+        int best = -1;
+        double bestT = tmax;
+        double tEnter = tmin;
+        while (true) {
+            double tExit = min(tx, min(ty, tz));
+            int b = ((k * gny + j) * gwords << 6) + i;
+            long word = surf[b >>> 6];
+            if ((word & (1L << b)) != 0) {
+                int c = rank[b >>> 6] + Long.bitCount(word & ((1L << b) - 1));
+                // Only planes crossed within this cell's parameter range [tEnter, tExit] (with the
+                // prefilter's slack) matter here: a face crossed elsewhere is listed in the cell
+                // where it is crossed, and is tested there.
+                double tHi = min(tExit, bestT);
+                for (int e = cellStart[c], end = cellStart[c + 1]; e < end; e++) {
+                    int slot = cellFace[e];
+                    int q = 4 * slot;
+                    double qn = pl[q] * px + pl[q + 1] * py + pl[q + 2] * pz - pl[q + 3];
+                    double dn = pl[q] * dx + pl[q + 1] * dy + pl[q + 2] * dz;
+                    if (qn + tEnter * dn > slack || qn + tHi * dn < -slack) continue;
+                    // From here on the same test as in the BVH leaves of hitCore.
+                    int o = TS * slot + TV;
+                    double ax = td[o] - px, ay = td[o + 1] - py, az = td[o + 2] - pz;
+                    double bx = td[o + 3] - px, by = td[o + 4] - py, bz = td[o + 5] - pz;
+                    double cx = td[o + 6] - px, cy = td[o + 7] - py, cz = td[o + 8] - pz;
+                    double Ax = ax * x0 + ay * x1 + az * x2, Ay = ax * y0 + ay * y1 + az * y2;
+                    double Bx = bx * x0 + by * x1 + bz * x2, By = bx * y0 + by * y1 + bz * y2;
+                    double Cx = cx * x0 + cy * x1 + cz * x2, Cy = cx * y0 + cy * y1 + cz * y2;
+                    double p1 = Cx * By, p2 = Cy * Bx;
+                    double uu = p1 - p2;
+                    if (Math.abs(uu) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) uu = det2(Cx, By, Cy, Bx);
+                    if (uu > 0) continue;
+                    p1 = Ax * Cy;
+                    p2 = Ay * Cx;
+                    double vv = p1 - p2;
+                    if (Math.abs(vv) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) vv = det2(Ax, Cy, Ay, Cx);
+                    if (vv > 0) continue;
+                    p1 = Bx * Ay;
+                    p2 = By * Ax;
+                    double ww = p1 - p2;
+                    if (Math.abs(ww) <= ERR_DET2 * (Math.abs(p1) + Math.abs(p2))) ww = det2(Bx, Ay, By, Ax);
+                    if (ww > 0) continue;
+                    double det = uu + vv + ww;
+                    if (det == 0) continue;
+                    double Az = ax * z0 + ay * z1 + az * z2;
+                    double Bz = bx * z0 + by * z1 + bz * z2;
+                    double Cz = cx * z0 + cy * z1 + cz * z2;
+                    double T = uu * Az + vv * Bz + ww * Cz;
+                    if (T > tmin * det || T < bestT * det) continue;
+                    double t = T / det;
+                    if (t < bestT || best < 0) {
+                        bestT = t;
+                        best = slot;
+                        tHi = min(tExit, bestT);
+                    }
+                }
+            }
+            // no crossing beyond this cell can come before bestT (which is tmax while nothing is hit)
+            if (bestT <= tExit) break;
+            tEnter = tExit;
+            if (tx <= ty && tx <= tz) {
+                i += si;
+                if (i < 0 || i >= gnx) break;
+                tx = (gx + (si > 0 ? i + 1 : i) * h - px) * ix;
+            } else if (ty <= tz) {
+                j += sj;
+                if (j < 0 || j >= gny) break;
+                ty = (gy + (sj > 0 ? j + 1 : j) * h - py) * iy;
+            } else {
+                k += sk;
+                if (k < 0 || k >= gnz) break;
+                tz = (gz + (sk > 0 ? k + 1 : k) * h - pz) * iz;
+            }
         }
         s.hit[0] = bestT;
         return best;
@@ -900,7 +1028,7 @@ public final class Boundary {
         while (true) {
             double len = Math.sqrt(len2);
             double et = nudge / len;
-            int slot = hitCore(sx, sy, sz, dx, dy, dz, -et, 1 + et, s);
+            int slot = hitCore(sx, sy, sz, dx, dy, dz, -et, 1 + et, false, s);
             if (slot < 0) break;
             if (n == MAX_BOUNCES) {
                 bounceLimitHits.incrementAndGet();
@@ -1222,37 +1350,56 @@ public final class Boundary {
             int words = (nx + 63) >>> 6;
             long[] surf = new long[words * ny * nz];
             double gx = root[0], gy = root[1], gz = root[2];
-            for (int s = 0; s < nf; s++) {
-                int o = TS * s + TV;
-                double mnx = Double.POSITIVE_INFINITY, mny = mnx, mnz = mnx, mxx = Double.NEGATIVE_INFINITY, mxy = mxx, mxz = mxx;
-                for (int v = 0; v < 3; v++) {
-                    mnx = Math.min(mnx, td[o + 3 * v]);
-                    mxx = Math.max(mxx, td[o + 3 * v]);
-                    mny = Math.min(mny, td[o + 3 * v + 1]);
-                    mxy = Math.max(mxy, td[o + 3 * v + 1]);
-                    mnz = Math.min(mnz, td[o + 3 * v + 2]);
-                    mxz = Math.max(mxz, td[o + 3 * v + 2]);
+            // pass 0 marks the cells, pass 1 counts the faces per occupied cell, pass 2 lists them
+            int[] rank = new int[surf.length + 1];
+            int[] cellStart = null, cellFace = null, fillPos = null;
+            for (int pass = 0; pass < 3; pass++) {
+                if (pass == 1) {
+                    for (int w = 0; w < surf.length; w++) rank[w + 1] = rank[w] + Long.bitCount(surf[w]);
+                    cellStart = new int[rank[surf.length] + 1];
+                } else if (pass == 2) {
+                    for (int c = 0; c < cellStart.length - 1; c++) cellStart[c + 1] += cellStart[c];
+                    cellFace = new int[cellStart[cellStart.length - 1]];
+                    fillPos = Arrays.copyOf(cellStart, cellStart.length - 1);
                 }
-                int i0 = clampCell((mnx - pad - gx) / h, nx), i1 = clampCell((mxx + pad - gx) / h, nx);
-                int j0 = clampCell((mny - pad - gy) / h, ny), j1 = clampCell((mxy + pad - gy) / h, ny);
-                int k0 = clampCell((mnz - pad - gz) / h, nz), k1 = clampCell((mxz + pad - gz) / h, nz);
-                double nnx = td[TS * s], nny = td[TS * s + 1], nnz = td[TS * s + 2], off = td[TS * s + 3];
-                double r = 0.5 * h * (Math.abs(nnx) + Math.abs(nny) + Math.abs(nnz)) + 2 * pad;
-                boolean degenerate = nnx == 0 && nny == 0 && nnz == 0;
-                for (int k = k0; k <= k1; k++) {
-                    for (int j = j0; j <= j1; j++) {
-                        for (int i = i0; i <= i1; i++) {
-                            if (!degenerate) {
-                                double cx = gx + (i + 0.5) * h, cy = gy + (j + 0.5) * h, cz = gz + (k + 0.5) * h;
-                                if (Math.abs(nnx * cx + nny * cy + nnz * cz - off) > r) continue;
+                for (int s = 0; s < nf; s++) {
+                    int o = TS * s + TV;
+                    double mnx = Double.POSITIVE_INFINITY, mny = mnx, mnz = mnx, mxx = Double.NEGATIVE_INFINITY, mxy = mxx, mxz = mxx;
+                    for (int v = 0; v < 3; v++) {
+                        mnx = Math.min(mnx, td[o + 3 * v]);
+                        mxx = Math.max(mxx, td[o + 3 * v]);
+                        mny = Math.min(mny, td[o + 3 * v + 1]);
+                        mxy = Math.max(mxy, td[o + 3 * v + 1]);
+                        mnz = Math.min(mnz, td[o + 3 * v + 2]);
+                        mxz = Math.max(mxz, td[o + 3 * v + 2]);
+                    }
+                    int i0 = clampCell((mnx - pad - gx) / h, nx), i1 = clampCell((mxx + pad - gx) / h, nx);
+                    int j0 = clampCell((mny - pad - gy) / h, ny), j1 = clampCell((mxy + pad - gy) / h, ny);
+                    int k0 = clampCell((mnz - pad - gz) / h, nz), k1 = clampCell((mxz + pad - gz) / h, nz);
+                    double nnx = td[TS * s], nny = td[TS * s + 1], nnz = td[TS * s + 2], off = td[TS * s + 3];
+                    double r = 0.5 * h * (Math.abs(nnx) + Math.abs(nny) + Math.abs(nnz)) + 2 * pad;
+                    boolean degenerate = nnx == 0 && nny == 0 && nnz == 0;
+                    for (int k = k0; k <= k1; k++) {
+                        for (int j = j0; j <= j1; j++) {
+                            for (int i = i0; i <= i1; i++) {
+                                if (!degenerate) {
+                                    double cx = gx + (i + 0.5) * h, cy = gy + (j + 0.5) * h, cz = gz + (k + 0.5) * h;
+                                    if (Math.abs(nnx * cx + nny * cy + nnz * cz - off) > r) continue;
+                                }
+                                int b = ((k * ny + j) * words << 6) + i;
+                                if (pass == 0) {
+                                    surf[b >>> 6] |= 1L << b;
+                                } else {
+                                    int c = rank[b >>> 6] + Long.bitCount(surf[b >>> 6] & ((1L << b) - 1));
+                                    if (pass == 1) cellStart[c + 1]++;
+                                    else cellFace[fillPos[c]++] = s;
+                                }
                             }
-                            int b = ((k * ny + j) * words << 6) + i;
-                            surf[b >>> 6] |= 1L << b;
                         }
                     }
                 }
             }
-            return new Grid(h, gx, gy, gz, nx, ny, nz, words, surf);
+            return new Grid(h, gx, gy, gz, nx, ny, nz, words, surf, rank, cellStart, cellFace);
         }
 
         /** Cell of a coordinate already divided by the cell size (round-off is covered by the pad). */
