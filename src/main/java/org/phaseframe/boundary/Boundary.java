@@ -30,7 +30,12 @@ import org.phaseframe.geom.Tolerances;
  * one bit each): a cell is marked when a face comes within weld of it. A segment whose box
  * covers only unmarked cells crosses no face (answered without the BVH), and {@link #contains} of
  * a point in an unmarked cell is a table look-up (each face-free component of cells is classified
- * once at build by a robust ray cast). Inside the leaves, a plane test (the thesis's test 1, with a
+ * once at build by a robust ray cast). Every marked cell also lists the faces that marked it (a
+ * CSR array over the marked cells, found by rank in the bit array, with a copy of each listed
+ * face's float plane and vertices in list order). A short segment (its box spans at most
+ * {@value #WALK_CELLS} cells, summed over the axes) does not use the BVH: it walks the cells it
+ * passes through in order (3D DDA) and tests the listed faces of each marked cell whose plane it
+ * crosses within that cell, stopping after the first cell that ends at or beyond a hit. Inside the leaves, a plane test (the thesis's test 1, with a
  * margin of weld) rejects faces whose plane the segment does not cross before the exact test.
  * No query allocates after the first call on a thread.
  *
@@ -43,8 +48,9 @@ import org.phaseframe.geom.Tolerances;
  * Kahan's FMA 2x2 determinant, whose sign is exact. So a segment through a shared edge or vertex
  * hits at least one of the faces there: there are no cracks to leak through. Segment-box tests use
  * the padded boxes, and a zero direction component gets a huge finite inverse (or, in the ray
- * cast, NaN-ignoring comparisons), so they are conservative; the grid and the plane prefilter only
- * ever reject faces that are farther than weld from the segment, so they never change an answer
+ * cast, NaN-ignoring comparisons), so they are conservative; the grid, the cell walk and the plane prefilter only
+ * ever reject faces that are farther than weld from the segment (the walk's round-off is checked
+ * at build to be far below weld; otherwise short segments use the BVH too), so they never change an answer
  * (the differential tests check the BVH path against an all-faces loop that uses neither).
  * {@link #contains} counts signed crossings along a fixed ray and re-casts along another fixed
  * direction whenever the ray meets an edge, vertex or face plane ambiguously; after
@@ -62,7 +68,8 @@ import org.phaseframe.geom.Tolerances;
  *
  * <h2>Complexity</h2>
  * Build O(F log F) plus O(grid cells). Memory about 110 bytes per face plus 64 bytes per node
- * plus the grid (at most 512 KB). {@link #firstHit}, {@link #contains}, {@link #closestPoint} and
+ * plus the grid (at most 512 KB of bits and ranks) plus about 96 bytes per cell-list entry (about
+ * 7 entries per face: 40 MB for the 60,160-face hammer). {@link #firstHit}, {@link #contains}, {@link #closestPoint} and
  * {@link #bounce} are O(log F) on typical meshes; {@link #windingNumber} and {@link #volume} are
  * O(F) by design (they are the independent reference).
  */
@@ -132,6 +139,10 @@ public final class Boundary {
     /** Cell -> face lists (CSR over the marked cells in rank order): the slots of the faces that
      *  marked cell r are {@code cellFace[cellStart[r] .. cellStart[r + 1])}, ascending. */
     private final int[] cellStart, cellFace;
+    /** Per cell-list entry, copies of its face's float plane (4) and vertices (9), so that the
+     *  walk reads each cell's faces from consecutive memory. */
+    private final float[] cellPl;
+    private final double[] cellTv;
     /** Whether short segments may walk the grid (the weld pad dwarfs the walk's round-off). */
     private final boolean gridWalk;
     private final AtomicLong bounceLimitHits = new AtomicLong();
@@ -179,6 +190,14 @@ public final class Boundary {
         // The walk's cell and crossing-parameter round-off is a few ulps of the coordinates
         // involved (the mesh's plus a short segment's extent); the face lists are padded by weld.
         this.gridWalk = tol.weld() >= 0x1p-36 * (m + (g.nx + g.ny + g.nz) * g.h);
+        int entries = gridWalk ? cellFace.length : 0;
+        this.cellPl = new float[4 * entries];
+        this.cellTv = new double[9 * entries];
+        for (int e = 0; e < entries; e++) {
+            int slot = cellFace[e];
+            System.arraycopy(pl, 4 * slot, cellPl, 4 * e, 4);
+            System.arraycopy(td, TS * slot + TV, cellTv, 9 * e, 9);
+        }
         this.cen = cen;
         this.faceOf = faceOf;
         this.bb = bb;
@@ -561,8 +580,8 @@ public final class Boundary {
     private int walk(double px, double py, double pz, double dx, double dy, double dz, double tmin, double tmax,
                      double x0, double x1, double x2, double y0, double y1, double y2,
                      double z0, double z1, double z2, double slack, Scratch s) {
-        final float[] pl = this.pl;
-        final double[] td = this.td;
+        final float[] pl = this.cellPl;
+        final double[] tv = this.cellTv;
         final long[] surf = this.surf;
         final int[] rank = this.cellRank, cellStart = this.cellStart, cellFace = this.cellFace;
         final double h = gh;
@@ -588,16 +607,15 @@ public final class Boundary {
                 // where it is crossed, and is tested there.
                 double tHi = min(tExit, bestT);
                 for (int e = cellStart[c], end = cellStart[c + 1]; e < end; e++) {
-                    int slot = cellFace[e];
-                    int q = 4 * slot;
+                    int q = 4 * e;
                     double qn = pl[q] * px + pl[q + 1] * py + pl[q + 2] * pz - pl[q + 3];
                     double dn = pl[q] * dx + pl[q + 1] * dy + pl[q + 2] * dz;
                     if (qn + tEnter * dn > slack || qn + tHi * dn < -slack) continue;
                     // From here on the same test as in the BVH leaves of hitCore.
-                    int o = TS * slot + TV;
-                    double ax = td[o] - px, ay = td[o + 1] - py, az = td[o + 2] - pz;
-                    double bx = td[o + 3] - px, by = td[o + 4] - py, bz = td[o + 5] - pz;
-                    double cx = td[o + 6] - px, cy = td[o + 7] - py, cz = td[o + 8] - pz;
+                    int o = 9 * e;
+                    double ax = tv[o] - px, ay = tv[o + 1] - py, az = tv[o + 2] - pz;
+                    double bx = tv[o + 3] - px, by = tv[o + 4] - py, bz = tv[o + 5] - pz;
+                    double cx = tv[o + 6] - px, cy = tv[o + 7] - py, cz = tv[o + 8] - pz;
                     double Ax = ax * x0 + ay * x1 + az * x2, Ay = ax * y0 + ay * y1 + az * y2;
                     double Bx = bx * x0 + by * x1 + bz * x2, By = bx * y0 + by * y1 + bz * y2;
                     double Cx = cx * x0 + cy * x1 + cz * x2, Cy = cx * y0 + cy * y1 + cz * y2;
@@ -625,7 +643,7 @@ public final class Boundary {
                     double t = T / det;
                     if (t < bestT || best < 0) {
                         bestT = t;
-                        best = slot;
+                        best = cellFace[e];
                         tHi = min(tExit, bestT);
                     }
                 }
