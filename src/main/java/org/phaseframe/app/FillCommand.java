@@ -373,7 +373,7 @@ final class FillCommand implements Main.Command {
             max = Math.max(max, p.z[i]);
         }
         double band = Math.max(0.5 * Math.cbrt((max - min) * (max - min) * (max - min) / n), 0);
-        // Half the spacing of the particles' own bounds, at least the lowest three particles.
+        // Band: half the mean spacing of the particles over their own height range.
         for (int i = 0; i < n; i++) p.support[i] = p.fixed[i] && p.support[i] || p.z[i] <= min + band;
     }
 
