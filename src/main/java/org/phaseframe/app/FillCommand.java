@@ -216,13 +216,14 @@ final class FillCommand implements Main.Command {
         long t4 = System.nanoTime();
 
         // The frame, its quality and the independent checks, on the frame's geometry.
+        if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
+        Topology ft = sim.frame().frameTopology(sim.delaunay(), sim.topology());
         Frame frame;
         try {
-            frame = FrameAssembler.assemble(sim, particles.positions(), section);
+            frame = FrameAssembler.assemble(sim, ft, section);
         } catch (InvalidFrameException e) {
             throw new IllegalStateException("the generated frame is invalid: " + e.problems().get(0), e);
         }
-        Topology ft = sim.frame().frameTopology(sim.delaunay(), sim.topology());
         double[] pos = particles.positions();
         FrameQuality.Report q = new FrameQuality().measure(pos, sim.frame().keptTetrahedra(sim.delaunay()), sim.frame().keptCount(), ft);
         int outside = FrameChecks.membersOutside(pos, ft, boundary, allowed);

@@ -21,10 +21,15 @@ public final class FrameAssembler {
     private FrameAssembler() {}
 
     /** The frame of the current particle positions of {@code sim} (taken before any solid deflection). */
-    public static Frame assemble(Simulation sim, double[] positions, ChsSection section) throws InvalidFrameException {
+    public static Frame assemble(Simulation sim, ChsSection section) throws InvalidFrameException {
         if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
+        return assemble(sim, sim.frame().frameTopology(sim.delaunay(), sim.topology()), section);
+    }
+
+    /** As {@link #assemble(Simulation, ChsSection)} with the frame's edge graph already built (after {@code updateFrame}). */
+    static Frame assemble(Simulation sim, Topology ft, ChsSection section) throws InvalidFrameException {
         AdaptedFrame af = sim.frame();
-        Topology ft = af.frameTopology(sim.delaunay(), sim.topology());
+        double[] positions = sim.particles().positions();
         Particles p = sim.particles();
         int n = p.size();
         int[] node = new int[n];
@@ -80,7 +85,7 @@ public final class FrameAssembler {
      * exports.
      */
     public static Frame current(Simulation sim, ChsSection section) throws InvalidFrameException {
-        if (sim.state() != org.phaseframe.sim.State.SOLID) return assemble(sim, sim.particles().positions(), section);
+        if (sim.state() != org.phaseframe.sim.State.SOLID) return assemble(sim, section);
         Particles p = sim.particles();
         int[] node = new int[p.size()];
         java.util.Arrays.fill(node, -1);

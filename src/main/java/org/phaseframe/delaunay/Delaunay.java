@@ -3,6 +3,7 @@ package org.phaseframe.delaunay;
 import java.util.Arrays;
 import java.util.concurrent.CancellationException;
 import org.phaseframe.geom.Predicates;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.geom.Tolerances;
 
 /**
@@ -65,12 +66,6 @@ public final class Delaunay {
     private static final int PROGRESS_EVERY = 1 << 16;
     /** BRIO rounds smaller than this are not split further. */
     private static final int BRIO_MIN_ROUND = 64;
-
-    /** Progress of a long build: return false to cancel. */
-    @FunctionalInterface
-    public interface Progress {
-        boolean report(int inserted, int total);
-    }
 
     // input
     private double[] input;
@@ -143,7 +138,7 @@ public final class Delaunay {
      * @param mergeDistance points closer than this (in the points' units) to an inserted point are
      *                      merged into it; 0 merges only exact duplicates; negative means the
      *                      default {@code Tolerances.forScale(diagonal).weld()}
-     * @param progress      called every 65,536 insertions, may be null
+     * @param progress      called every 65,536 insertions with (inserted, total); false cancels; may be null
      */
     public void build(double[] xyz, int n, double mergeDistance, Progress progress) {
         long t0 = System.nanoTime();
@@ -186,7 +181,7 @@ public final class Delaunay {
         int start = initialSimplex();
         for (int r = start; r < n; r++) {
             insert(r);
-            if (progress != null && (r & (PROGRESS_EVERY - 1)) == 0 && !progress.report(r, n)) {
+            if (progress != null && (r & (PROGRESS_EVERY - 1)) == 0 && !progress.update(r, n)) {
                 throw new CancellationException("tetrahedralisation cancelled after " + r + " of " + n + " points");
             }
         }

@@ -33,6 +33,11 @@ public final class ObjReader {
 
     /** Reads {@code file}; throws {@link BadInputException} listing every problem found. */
     public static PolygonSoup read(Path file) throws BadInputException {
+        return parse(file.toString(), bytes(file));
+    }
+
+    /** The bytes of {@code file}; a missing or unreadable file is one line naming it. */
+    static byte[] bytes(Path file) throws BadInputException {
         byte[] bytes;
         try {
             bytes = Files.readAllBytes(file);
@@ -41,7 +46,7 @@ public final class ObjReader {
         } catch (IOException e) {
             throw new BadInputException(file + ": cannot read (" + e.getMessage() + ")");
         }
-        return parse(file.toString(), bytes);
+        return bytes;
     }
 
     /** Parses OBJ text held in {@code bytes}; {@code source} names it in messages. */
@@ -55,15 +60,7 @@ public final class ObjReader {
      * least one vertex is required. Faces, if any, are checked and returned as usual.
      */
     public static PolygonSoup readPoints(Path file) throws BadInputException {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (NoSuchFileException e) {
-            throw new BadInputException(file + ": file not found");
-        } catch (IOException e) {
-            throw new BadInputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
-        return parse(file.toString(), bytes, true);
+        return parse(file.toString(), bytes(file), true);
     }
 
     /** {@link #readPoints} of text held in {@code bytes}. */
