@@ -154,6 +154,18 @@ public final class Frame {
     }
 
     /**
+     * The same frame with other supports: {@code support[3i + a]} fixes node {@code i} along axis
+     * {@code a}. At least one axis must be fixed.
+     */
+    public Frame withSupports(boolean[] support) {
+        if (support.length != this.support.length) throw new IllegalArgumentException("need " + this.support.length + " support flags, got " + support.length);
+        boolean any = false;
+        for (boolean s : support) any |= s;
+        if (!any) throw new IllegalArgumentException("no supports: at least one node needs a fixed axis");
+        return new Frame(material, nodeIds, xyz, support.clone(), memberIds, ends, area, section, hidden, length, faceIds, faces, tolerances);
+    }
+
+    /**
      * Collects nodes, members and faces; {@link #build} validates everything at once. Not
      * thread-safe. Indices are assigned in the order of the calls.
      */
