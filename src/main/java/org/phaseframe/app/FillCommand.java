@@ -64,8 +64,9 @@ final class FillCommand implements Main.Command {
     static final Set<String> VALUED = Set.of("particles", "seed", "gas-steps", "temperature", "damping", "emitter", "out",
             "liquid-steps", "solid-steps", "force-law", "influence-steps", "force-factor", "boundary-reduction",
             "allowed-crossing-length", "min-radius-ratio", "fix-mesh-vertices", "supports", "supports-mode", "freeze-thaw",
-            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto", "save-session");
-    static final Set<String> FLAGS = Set.of("repair");
+            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto", "save-session",
+            "loads", "freeze-thaw-strain", "deflection-limit", "support-radius");
+    static final Set<String> FLAGS = Set.of("repair", "size");
 
     /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
     static final long DEFAULT_GAS_STEPS = 3000, DEFAULT_LIQUID_STEPS = 1000, DEFAULT_SOLID_STEPS = 20_000;
@@ -79,6 +80,25 @@ final class FillCommand implements Main.Command {
 
     /** Runs a fill with parsed settings; shared with {@code run SCENARIO.json}. */
     static int execute(Args a, Path volumeFile, PrintStream out, PrintStream err) throws Exception {
+        fill(a, volumeFile, out, err);
+        return 0;
+    }
+
+    /**
+     * What a fill produced, for callers that go on with it ({@code example roof}).
+     *
+     * @param frame           the frame (unsized: every member the fill's section), with the fill's supports
+     * @param cases           its load cases (of {@code --loads})
+     * @param combinations    their combinations
+     * @param sized           the sizing ({@code --size}), or null
+     * @param iterations      the analysis-driven freeze-thaw records ({@code --freeze-thaw-strain analysis}), else empty
+     * @param meanMemberLength mean length of the visible members (m)
+     */
+    record Outcome(Frame frame, List<LoadCase> cases, List<Combination> combinations, Sizing.Result sized,
+                   List<AnalysisStrains.Record> iterations, double meanMemberLength) {}
+
+    /** Runs a fill and writes its files; returns what it made. */
+    static Outcome fill(Args a, Path volumeFile, PrintStream out, PrintStream err) throws Exception {
         int count = (int) a.integer("particles", -1, 1, 10_000_000);
         if (count < 0) throw new BadInputException("missing required option --particles");
         long seed = a.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
@@ -123,6 +143,14 @@ final class FillCommand implements Main.Command {
         if (Files.exists(outDir) && !Files.isDirectory(outDir)) throw new BadInputException(outDir + ": --out exists and is not a directory");
         Path sessionFile = a.has("save-session") ? Path.of(a.string("save-session", "")) : null;
         if (sessionFile != null && Files.isDirectory(sessionFile)) throw new BadInputException(sessionFile + ": --save-session is a directory");
+        String loadsName = a.string("loads", "self-weight");
+        if (!Set.of("self-weight", "roof").contains(loadsName)) throw new BadInputException("option --loads must be self-weight or roof, got '" + loadsName + "'");
+        String strainFrom = a.string("freeze-thaw-strain", "spring");
+        if (!Set.of("spring", "analysis").contains(strainFrom)) throw new BadInputException("option --freeze-thaw-strain must be spring or analysis, got '" + strainFrom + "'");
+        boolean size = a.has("size");
+        double deflectionArg = a.real("deflection-limit", Double.NaN, Double.MIN_VALUE, Double.MAX_VALUE);
+        double supportRadius = a.real("support-radius", Double.NaN, 0, Double.MAX_VALUE);
+        if (!Double.isNaN(supportRadius) && supportsFile == null) throw new BadInputException("option --support-radius needs --supports FILE.obj (the support points it measures from)");
 
         long t0 = System.nanoTime();
         VolumeLoader.Loaded vol = VolumeLoader.load(volumeFile, a.has("repair"));
@@ -131,6 +159,28 @@ final class FillCommand implements Main.Command {
         Boundary boundary = Boundary.build(mesh.xyz(), mesh.triangles(), vol.tolerances());
         double volume = vol.report().volume();
         double[] supportPoints = supportsFile == null ? null : FrameOutputs.readSupports(supportsFile);
+        LoadModel loadModel = loadsName.equals("roof") ? LoadModel.roof(mesh, vol.report()) : LoadModel.selfWeight();
+        // Deflection limit: span/250 with the span the larger plan side of the volume, unless given.
+        double span = Math.max(mesh.bounds().maxX() - mesh.bounds().minX(), mesh.bounds().maxY() - mesh.bounds().minY());
+        double deflectionLimit = Double.isNaN(deflectionArg) ? span / Sizing.SPAN_RATIO : deflectionArg;
+        Sizing sizing = new Sizing(StructureJson.bundledCatalogue(), deflectionLimit, Sizing.DEFAULT_ITERATIONS);
+        // The frame as designed: the support regions (with --support-radius), and, when it is sized or
+        // drives the freeze-thaw, without the weak nodes a designer would not accept as joints.
+        boolean design = size || strainFrom.equals("analysis");
+        java.util.function.UnaryOperator<Frame> supportRule = f -> {
+            Frame g = f;
+            if (!Double.isNaN(supportRadius)) {
+                boolean[] s = org.phaseframe.structure.SupportRegions.select(f.positions(), supportPoints, supportRadius);
+                for (int i = 0; i < f.nodeCount(); i++) for (int ax = 0; ax < 3; ax++) s[3 * i + ax] |= f.supported(i, ax);
+                g = f.withSupports(s);
+            }
+            if (!design) return g;
+            try {
+                return org.phaseframe.structure.WeakNodes.prune(g, org.phaseframe.structure.WeakNodes.DEFAULT_MIN_BRACING).frame();
+            } catch (InvalidFrameException e) {
+                throw new IllegalArgumentException("removing weak nodes left no frame: " + e.problems().get(0), e);
+            }
+        };
         long t1 = System.nanoTime();
 
         Rng rng = new Rng(seed);
@@ -191,13 +241,17 @@ final class FillCommand implements Main.Command {
         boolean autoSupports = particles.supportCount() == 0 && supportsAuto.equals("bottom");
         FreezeThaw.SupportSelector selector = autoSupports ? FillCommand::supportBottom : null;
         List<FreezeThaw.Iteration> iterations = List.of();
+        AnalysisStrains analysisStrains = strainFrom.equals("analysis") ? new AnalysisStrains(section, loadModel, supportRule, sizing) : null;
         long solidRun = 0;
         boolean solidSettled = false;
         double maxDeflection = Double.NaN, sumDeflection = Double.NaN;
         if (freezeThaw > 0) {
             if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
-            iterations = FreezeThaw.run(sim, freezeThaw, Math.max(1, liquidSteps), Math.max(1, solidSteps), power, selector,
-                    new ProgressPrinter(err, "fill: freeze-thaw iteration"));
+            iterations = analysisStrains != null
+                    ? FreezeThaw.run(sim, freezeThaw, Math.max(1, liquidSteps), solidSteps, power, selector, analysisStrains,
+                            new ProgressPrinter(err, "fill: freeze-thaw iteration"))
+                    : FreezeThaw.run(sim, freezeThaw, Math.max(1, liquidSteps), Math.max(1, solidSteps), power, selector,
+                            new ProgressPrinter(err, "fill: freeze-thaw iteration"));
         } else if (solidSteps > 0) {
             if (selector != null) selector.select(particles);
             sim.freeze();
@@ -219,8 +273,11 @@ final class FillCommand implements Main.Command {
         if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
         Topology ft = sim.frame().frameTopology(sim.delaunay(), sim.topology());
         Frame frame;
+        int assembledNodes;
         try {
-            frame = FrameAssembler.assemble(sim, ft, section);
+            Frame assembled = FrameAssembler.assemble(sim, ft, section);
+            assembledNodes = assembled.nodeCount();
+            frame = supportRule.apply(assembled);
         } catch (InvalidFrameException e) {
             throw new IllegalStateException("the generated frame is invalid: " + e.problems().get(0), e);
         }
@@ -239,9 +296,9 @@ final class FillCommand implements Main.Command {
         // The frame as a structure: is it stable, and how far does it deflect under self-weight?
         Map<String, Object> an = new LinkedHashMap<>();
         org.phaseframe.structure.AnalysisResult results = null;
-        List<LoadCase> cases = List.of(new LoadCase("G", true, List.of(), List.of()));
-        List<Combination> combos = List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
-                new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
+        List<LoadCase> cases = loadModel.cases(frame);
+        List<Combination> combos = loadModel.combinations();
+        Sizing.Result sized = null;
         if (!frame.hasSupports()) {
             an.put("stable", false);
             an.put("problem", "no supports");
@@ -251,6 +308,20 @@ final class FillCommand implements Main.Command {
                 an.put("stable", true);
                 an.put("maxDisplacementSelfWeight", results.cases().get(0).maxDisplacement());
                 an.put("maxUtilisationULS", results.maxUtilisation());
+                an.put("maxDisplacement", results.envelope().maxDisplacement());
+                an.put("maxDisplacementOf", results.envelope().maxDisplacementOf());
+                if (size) {
+                    sized = sizing.size(frame, cases, combos);
+                    Map<String, Object> sz = new LinkedHashMap<>();
+                    sz.put("massKg", sized.mass());
+                    sz.put("maxDeflection", sized.maxDeflection());
+                    sz.put("deflectionLimit", deflectionLimit);
+                    sz.put("maxUtilisation", sized.maxUtilisation());
+                    sz.put("converged", sized.converged());
+                    sz.put("iterations", sized.design().iterations());
+                    sz.put("note", sized.design().note());
+                    an.put("sizing", sz);
+                }
             } catch (org.phaseframe.structure.UnstableFrameException e) {
                 an.put("stable", false);
                 an.put("problem", e.getMessage());
@@ -285,6 +356,7 @@ final class FillCommand implements Main.Command {
         fr.put("delaunayTetrahedra", sim.delaunay().tetrahedronCount());
         fr.put("hullFaces", frame.faceCount());
         fr.put("prunedLooseNodes", sim.frame().prunedNodeCount());
+        fr.put("removedWeakNodes", assembledNodes - frame.nodeCount());
         fr.put("section", section.designation());
         fr.put("massKg", frame.mass());
         report.put("frame", fr);
@@ -341,6 +413,29 @@ final class FillCommand implements Main.Command {
             ftList.add(m);
         }
         report.put("freezeThaw", ftList);
+        if (analysisStrains != null) {
+            report.put("freezeThawStrain", "analysis (governing ULS combination of --loads, the fill's section on every member)");
+            for (AnalysisStrains.Record r : analysisStrains.records()) {
+                if (r.iteration() - 1 >= ftList.size()) continue;
+                Map<String, Object> m = ftList.get(r.iteration() - 1);
+                m.put("governing", r.governing());
+                m.put("nodes", r.nodes());
+                m.put("members", r.members());
+                m.put("sizedMassKg", r.mass());
+                m.put("sizedMaxDeflection", r.maxDeflection());
+                m.put("sizedMaxUtilisation", r.maxUtilisation());
+                m.put("sizingConverged", r.converged());
+                if (r.problem() != null) m.put("problem", r.problem());
+            }
+        } else {
+            report.put("freezeThawStrain", "spring");
+        }
+        Map<String, Object> ld = new LinkedHashMap<>();
+        ld.put("model", loadModel.name());
+        ld.put("cases", cases.stream().map(LoadCase::name).toList());
+        ld.put("combinations", combos.stream().map(Combination::name).toList());
+        if (!Double.isNaN(supportRadius)) ld.put("supportRadius", supportRadius);
+        report.put("loads", ld);
         report.put("analysis", an);
         Map<String, Object> timings = new LinkedHashMap<>();
         timings.put("loadSeconds", (t1 - t0) * 1e-9);
@@ -353,15 +448,20 @@ final class FillCommand implements Main.Command {
 
         Files.createDirectories(outDir);
         ParticlesCsv.write(particles, outDir.resolve("particles.csv"), true);
-        var written = FrameOutputs.write(frame, FrameAssembler.surfaceMembers(frame), results, cases, combos, formats, outDir);
+        Frame written_ = sized != null ? sized.design().frame() : frame;
+        org.phaseframe.structure.AnalysisResult writtenResults = sized != null ? sized.design().analysis() : results;
+        var written = FrameOutputs.write(written_, FrameAssembler.surfaceMembers(written_), writtenResults, cases, combos, formats, outDir);
+        if (writtenResults != null) StructureJson.writeResults(outDir.resolve("results.json"), written_, writtenResults);
         for (String note : written.notes()) err.println("fill: " + note);
         AtomicFiles.write(outDir.resolve("report.json"), Json.bytes(report));
         if (sessionFile != null) {
             SessionFile.save(sessionFile, new Session(volumeFile.getFileName().toString(), mesh.xyz(), mesh.triangles(), seed, sim));
         }
         out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + sim.frame().memberCount()
-                + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness()) + " out=" + outDir);
-        return 0;
+                + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness())
+                + (sized != null ? String.format(java.util.Locale.ROOT, " mass=%.6g kg maxDeflection=%.4g m", sized.mass(), sized.maxDeflection()) : "")
+                + " out=" + outDir);
+        return new Outcome(frame, cases, combos, sized, analysisStrains == null ? List.of() : analysisStrains.records(), q.meanEdgeLength());
     }
 
     /** Marks as supports (solid state only) the particles within half a spacing of the lowest one. */

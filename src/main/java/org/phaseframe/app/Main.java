@@ -38,6 +38,7 @@ public final class Main {
             case "resume" -> new ResumeCommand();
             case "tetrahedralize" -> new TetrahedralizeCommand();
             case "analyse" -> new AnalyseCommand();
+            case "example" -> new ExampleCommand();
             default -> null;
         };
         if (command == null) {

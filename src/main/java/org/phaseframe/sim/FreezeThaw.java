@@ -25,6 +25,20 @@ public final class FreezeThaw {
         void select(Particles particles);
     }
 
+    /**
+     * Where the strains of Equation 2 come from. Called once per iteration in the solid state, after
+     * the solid has run, with the springs of the freeze; writes each particle's summed absolute
+     * member strain (dimensionless) into {@code dest} (length ≥ the particle count). Particles
+     * without members are ignored by Equation 2 whatever is written for them.
+     */
+    @FunctionalInterface
+    public interface StrainSource {
+        void particleStrains(Simulation sim, int iteration, double[] dest);
+
+        /** The spring model's strains (thesis): {@link Simulation#particleStrains()}. */
+        StrainSource SPRINGS = (sim, iteration, dest) -> System.arraycopy(sim.particleStrains(), 0, dest, 0, sim.particles().size());
+    }
+
     /** Per-iteration record: the solid's maximum and summed node deflection (m). */
     public record Iteration(int iteration, double maxDeflection, double sumDeflection, long liquidSteps, long solidSteps) {}
 
@@ -35,11 +49,20 @@ public final class FreezeThaw {
      * the current solid of {@code sim}. Particles without members keep factor 1.
      */
     public static void updateForceFactors(Simulation sim, double forceFactorPower) {
+        updateForceFactors(sim, sim.particleStrains(), forceFactorPower);
+    }
+
+    /**
+     * Applies Equations 2 and 3 and the power to the particles' force factors from the given
+     * per-particle summed absolute strains {@code s} (length ≥ particle count), with the
+     * connectivity of the current solid's springs. Particles without springs keep factor 1.
+     */
+    public static void updateForceFactors(Simulation sim, double[] s, double forceFactorPower) {
         if (!(forceFactorPower > 0) || !Double.isFinite(forceFactorPower)) throw new IllegalArgumentException("forceFactorPower must be positive, got " + forceFactorPower);
         if (sim.state() != State.SOLID) throw new IllegalStateException("force factors come from a solid");
         Particles p = sim.particles();
         int n = p.size();
-        double[] s = sim.particleStrains();
+        if (s.length < n) throw new IllegalArgumentException("need a strain per particle: " + s.length + " < " + n);
         int[] springs = sim.springs();
         int sc = sim.springCount();
         int[] degree = new int[n];
@@ -78,6 +101,18 @@ public final class FreezeThaw {
      */
     public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
                                       SupportSelector supports, Progress progress) {
+        return run(sim, iterations, liquidSteps, solidSteps, forceFactorPower, supports, StrainSource.SPRINGS, progress);
+    }
+
+    /**
+     * As {@link #run(Simulation, int, long, long, double, SupportSelector, Progress)} with the strains
+     * of Equation 2 from {@code strains}, asked once per iteration after the solid (which may run
+     * zero steps when the strains do not come from the springs). The last iteration's strains are
+     * asked for too (its record is complete), though no liquid follows.
+     */
+    public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
+                                      SupportSelector supports, StrainSource strains, Progress progress) {
+        if (!(forceFactorPower > 0) || !Double.isFinite(forceFactorPower)) throw new IllegalArgumentException("forceFactorPower must be positive, got " + forceFactorPower);
         List<Iteration> out = new ArrayList<>();
         for (int it = 1; it <= iterations; it++) {
             if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
@@ -86,9 +121,11 @@ public final class FreezeThaw {
             sim.freeze();
             long ss = sim.runUntilSettled(solidSteps, Progress.NONE);
             out.add(new Iteration(it, sim.maxDeflection(), sim.sumDeflection(), ls, ss));
+            double[] s = new double[sim.particles().size()];
+            strains.particleStrains(sim, it, s);
             if (!progress.update(it, iterations)) break;
             if (it < iterations) {
-                updateForceFactors(sim, forceFactorPower);
+                updateForceFactors(sim, s, forceFactorPower);
                 sim.thaw();
             }
         }

@@ -1,0 +1,119 @@
+package org.phaseframe.structure;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Removes nodes that a designer would not accept as joints: unsupported nodes whose visible members
+ * (with their supported axes) brace them only weakly out of a plane or off a line. {@link
+ * StabilityCheck} rejects exact mechanisms (its threshold is a round-off tolerance, about 0.06°);
+ * a node held by three members a degree or two out of plane passes it, yet deflects by orders of
+ * magnitude more than its neighbours and would govern a deflection-limited sizing by itself. Such
+ * nodes arise where the adapted Delaunay hides members through a concave boundary.
+ *
+ * <p>The bracing of a node is {@code det(M) / (tr M / 3)³} with {@code M = Σ d dᵀ} over its unit
+ * visible member directions and its supported axes (the measure of {@link StabilityCheck}): 1 for
+ * three orthogonal members, about {@code 3.4 sin²θ} for three members with one θ out of the plane
+ * of the other two. Nodes below {@code minBracing} are removed with their members, repeatedly (a
+ * removal can weaken a neighbour), and faces touching them are dropped. Stateless; O(nodes +
+ * members) per round, at most as many rounds as nodes.
+ */
+public final class WeakNodes {
+
+    /** Default design threshold of the bracing: about a 3° out-of-plane angle. */
+    public static final double DEFAULT_MIN_BRACING = 1e-2;
+
+    /** The frame without its weak nodes, and the ids of the nodes removed (ascending removal rounds). */
+    public record Pruned(Frame frame, int[] removedNodeIds) {}
+
+    private WeakNodes() {}
+
+    /** The bracing of every node (1 for fully supported nodes), over its visible members. */
+    public static double[] bracing(Frame frame) {
+        boolean[] alive = new boolean[frame.nodeCount()];
+        java.util.Arrays.fill(alive, true);
+        return bracing(frame, alive);
+    }
+
+    private static double[] bracing(Frame frame, boolean[] alive) {
+        int n = frame.nodeCount();
+        double[] mm = new double[9 * n];
+        for (int e = 0; e < frame.memberCount(); e++) {
+            int a = frame.start(e), b = frame.end(e);
+            if (frame.hidden(e) || !alive[a] || !alive[b]) continue;
+            double l = frame.length(e);
+            double[] d = new double[3];
+            for (int q = 0; q < 3; q++) d[q] = (frame.coordinate(b, q) - frame.coordinate(a, q)) / l;
+            for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++) {
+                mm[9 * a + 3 * r + c] += d[r] * d[c];
+                mm[9 * b + 3 * r + c] += d[r] * d[c];
+            }
+        }
+        double[] out = new double[n];
+        for (int i = 0; i < n; i++) {
+            int fixed = 0;
+            for (int ax = 0; ax < 3; ax++) if (frame.supported(i, ax)) {
+                fixed++;
+                mm[9 * i + 4 * ax] += 1.0;
+            }
+            if (fixed == 3) {
+                out[i] = 1;
+                continue;
+            }
+            int o = 9 * i;
+            double det = mm[o] * (mm[o + 4] * mm[o + 8] - mm[o + 5] * mm[o + 7])
+                    - mm[o + 1] * (mm[o + 3] * mm[o + 8] - mm[o + 5] * mm[o + 6])
+                    + mm[o + 2] * (mm[o + 3] * mm[o + 7] - mm[o + 4] * mm[o + 6]);
+            double tr3 = (mm[o] + mm[o + 4] + mm[o + 8]) / 3;
+            out[i] = tr3 > 0 ? Math.max(0, det) / (tr3 * tr3 * tr3) : 0;
+        }
+        return out;
+    }
+
+    /**
+     * Removes the weak nodes.
+     *
+     * @param minBracing design threshold in (0, 1), e.g. {@link #DEFAULT_MIN_BRACING}
+     * @throws IllegalArgumentException for a threshold outside (0, 1)
+     * @throws InvalidFrameException    when nothing supported is left
+     */
+    public static Pruned prune(Frame frame, double minBracing) throws InvalidFrameException {
+        if (!(minBracing > 0 && minBracing < 1)) throw new IllegalArgumentException("minBracing must be in (0, 1), got " + minBracing);
+        int n = frame.nodeCount();
+        boolean[] alive = new boolean[n];
+        java.util.Arrays.fill(alive, true);
+        List<Integer> removed = new ArrayList<>();
+        for (int round = 0; round < n; round++) {
+            double[] b = bracing(frame, alive);
+            boolean any = false;
+            for (int i = 0; i < n; i++) {
+                if (alive[i] && b[i] < minBracing) {
+                    alive[i] = false;
+                    removed.add(frame.nodeId(i));
+                    any = true;
+                }
+            }
+            if (!any) break;
+        }
+        if (removed.isEmpty()) return new Pruned(frame, new int[0]);
+        Frame.Builder bld = Frame.builder(frame.material());
+        int[] index = new int[n];
+        for (int i = 0; i < n; i++) {
+            index[i] = -1;
+            if (!alive[i]) continue;
+            index[i] = bld.node(frame.nodeId(i), frame.coordinate(i, 0), frame.coordinate(i, 1), frame.coordinate(i, 2),
+                    frame.supported(i, 0), frame.supported(i, 1), frame.supported(i, 2));
+        }
+        for (int e = 0; e < frame.memberCount(); e++) {
+            int a = frame.start(e), c = frame.end(e);
+            if (alive[a] && alive[c]) bld.member(frame.memberId(e), index[a], index[c], frame.area(e), frame.section(e), frame.hidden(e));
+        }
+        for (int f = 0; f < frame.faceCount(); f++) {
+            int a = frame.faceNode(f, 0), c = frame.faceNode(f, 1), d = frame.faceNode(f, 2);
+            if (alive[a] && alive[c] && alive[d]) bld.face(frame.faceId(f), index[a], index[c], index[d]);
+        }
+        int[] ids = new int[removed.size()];
+        for (int k = 0; k < ids.length; k++) ids[k] = removed.get(k);
+        return new Pruned(bld.build(), ids);
+    }
+}
