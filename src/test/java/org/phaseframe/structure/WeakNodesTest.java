@@ -1,0 +1,86 @@
+package org.phaseframe.structure;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class WeakNodesTest {
+
+    /** Bracing is a ratio of products of unit-vector sums: round-off only. */
+    private static final double TOL = 1e-12;
+
+    /**
+     * A tripod apex (node 10) on three supports, and node 30 held by two supported members along
+     * x and y and a third member that rises θ out of their plane, from the apex's side.
+     */
+    private static Frame tripodWithFlatNode(double thetaDegrees) throws InvalidFrameException {
+        Frame.Builder b = Frame.builder(Material.S355);
+        int apex = b.node(10, 0, 0, 3);
+        for (int k = 0; k < 3; k++) {
+            double phi = 2 * Math.PI * k / 3;
+            b.member(k, b.node(20 + k, 2 * Math.cos(phi), 2 * Math.sin(phi), 0, true, true, true), apex, 1e-3);
+        }
+        int weak = b.node(30, 6, 0, 0);
+        b.member(10, b.node(40, 7, 0, 0, true, true, true), weak, 1e-3);
+        b.member(11, b.node(41, 6, 1, 0, true, true, true), weak, 1e-3);
+        double t = Math.toRadians(thetaDegrees), l = 2;
+        b.member(12, b.node(42, 6 - l * Math.cos(t) / Math.sqrt(2), -l * Math.cos(t) / Math.sqrt(2), l * Math.sin(t), true, true, true), weak, 1e-3);
+        b.member(13, apex, b.node(43, 0, 0, 5, true, true, true), 1e-3);
+        return b.build();
+    }
+
+    @Test
+    void bracingOfThreeOrthogonalMembersIsOneAndOfAFlatNodeAboutThreeSinSquared() throws Exception {
+        Frame.Builder b = Frame.builder(Material.S355);
+        int c = b.node(0, 0, 0, 0);
+        for (int a = 0; a < 3; a++) b.member(a, c, b.node(1 + a, a == 0 ? 1 : 0, a == 1 ? 1 : 0, a == 2 ? 1 : 0, true, true, true), 1e-3);
+        assertEquals(1.0, WeakNodes.bracing(b.build())[0], TOL);
+        // Node 30's third member is 1° out of the plane of the other two: bracing ≈ 3.4 sin² 1° ≈ 1e-3.
+        Frame f = tripodWithFlatNode(1);
+        double[] br = WeakNodes.bracing(f);
+        int weak = f.nodeIndex(30);
+        assertTrue(br[weak] < WeakNodes.DEFAULT_MIN_BRACING, "bracing " + br[weak]);
+        assertTrue(br[f.nodeIndex(10)] > 0.1, "the tripod apex is well braced: " + br[f.nodeIndex(10)]);
+    }
+
+    @Test
+    void weakNodeIsRemovedWithItsMembersAndAWellBracedOneKept() throws Exception {
+        Frame f = tripodWithFlatNode(1);
+        // It passes the exact mechanism test but deflects far more than a braced node.
+        StabilityCheck.check(f);
+        WeakNodes.Pruned p = WeakNodes.prune(f, WeakNodes.DEFAULT_MIN_BRACING);
+        assertArrayEquals(new int[] {30}, p.removedNodeIds());
+        assertEquals(f.nodeCount() - 1, p.frame().nodeCount());
+        assertEquals(f.memberCount() - 3, p.frame().memberCount());
+        assertEquals(-1, p.frame().nodeIndex(30));
+        // Tilted enough (30°), the node is a proper joint and stays: the same frame object comes back.
+        Frame braced = tripodWithFlatNode(30);
+        assertSame(braced, WeakNodes.prune(braced, WeakNodes.DEFAULT_MIN_BRACING).frame());
+        assertThrows(IllegalArgumentException.class, () -> WeakNodes.prune(braced, 0));
+    }
+
+    @Test
+    void removalCascadesToNodesLeftWeak() throws Exception {
+        // A chain: node 1 on three supports, node 2 hangs on node 1 and two supports nearly in a plane; node 3 on node 2 only.
+        Frame.Builder b = Frame.builder(Material.S355);
+        int n1 = b.node(1, 0, 0, 1);
+        b.member(0, b.node(100, 1, 0, 0, true, true, true), n1, 1e-3);
+        b.member(1, b.node(101, 0, 1, 0, true, true, true), n1, 1e-3);
+        b.member(2, b.node(102, -1, -1, 0, true, true, true), n1, 1e-3);
+        int n2 = b.node(2, 3, 0, 1.02);
+        b.member(3, n1, n2, 1e-3);
+        b.member(4, b.node(103, 3, -1, 1, true, true, true), n2, 1e-3);
+        b.member(5, b.node(104, 3, 1, 1, true, true, true), n2, 1e-3);
+        int n3 = b.node(3, 4, 0, 2);
+        b.member(6, n2, n3, 1e-3);
+        WeakNodes.Pruned p = WeakNodes.prune(b.build(), WeakNodes.DEFAULT_MIN_BRACING);
+        // Node 3 (one member) goes first; then node 2 has three nearly coplanar members and goes too.
+        assertEquals(List.of(2, 3), java.util.Arrays.stream(p.removedNodeIds()).sorted().boxed().toList());
+        assertEquals(3, p.frame().memberCount());
+    }
+}
