@@ -177,7 +177,7 @@ public final class CalibrationReport {
         ImageIO.write(img, "png", file.toFile());
     }
 
-    private static BufferedImage canvas(int w, int h, String title) {
+    static BufferedImage canvas(int w, int h, String title) {
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setColor(Color.WHITE);
@@ -189,7 +189,7 @@ public final class CalibrationReport {
         return img;
     }
 
-    private static void axes(Graphics2D g, int x0, int y0, int x1, int y1, double max, String unit, boolean left) {
+    static void axes(Graphics2D g, int x0, int y0, int x1, int y1, double max, String unit, boolean left) {
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
         g.setColor(new Color(0xdddddd));
         for (int k = 0; k <= 5; k++) {
