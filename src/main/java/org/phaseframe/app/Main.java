@@ -78,6 +78,14 @@ public final class Main {
                         --stiffness EA (N)  --gravity g (m/s²)  --formats json,...  --repair
                         --save-session FILE  (the session at the end: after the solid has
                         thawed back to its frozen geometry, i.e. in the liquid state)
+                        --loads self-weight|roof  (roof: EN 1990 dead, super-dead, live and
+                        wind on the volume's upward and downward faces, shared to the nearest
+                        nodes; see docs/case-study.md)  --size  (fully stressed design over the
+                        EN 10210 catalogue, writes the sized frame.json and results.json)
+                        --deflection-limit M (m, default span/250)  --support-radius R (m:
+                        nodes within R of a --supports point are supported too)
+                        --freeze-thaw-strain spring|analysis  (Equation 2 from the spring model,
+                        or from the analysis of the governing ULS combination of --loads)
                   phaseframe run SCENARIO.json [--out DIR]
                       The same fill with its settings in a JSON file (keys = option names,
                       plus "volume").
@@ -94,6 +102,12 @@ public final class Main {
                       Linear static analysis of a structure file (frame.json): load cases,
                       combinations, EN 1993-1-1 member checks; writes DIR/results.json.
                       Unstable frames (mechanisms) are reported by node and exit 2.
+                  phaseframe example roof --out DIR [--particles N] [--seed S] [--freeze-thaw K]
+                                          [--gas-steps G] [--liquid-steps L] [--force-factor-power P]
+                      The thesis's case study (Table 1) on a generated 20 m roof volume:
+                      orthogonal grid, volume-filled and volume-filled + freeze-thaw frames,
+                      same supports, loads and sizing; writes DIR/case-study.json and each
+                      variant's frame.json and results.json (defaults: 400 particles, 6 iterations).
                   phaseframe help
                       This list.
 

@@ -8,7 +8,10 @@
  * 1993-1-1 member checks ({@link org.phaseframe.structure.SectionCatalogue}, {@link
  * org.phaseframe.structure.MemberChecks}), catalogue sizing ({@link
  * org.phaseframe.structure.FullyStressedDesign}) and continuous-area optimisation ({@link
- * org.phaseframe.structure.ContinuousSizing}).
+ * org.phaseframe.structure.ContinuousSizing}); the orthogonal baseline truss ({@link
+ * org.phaseframe.structure.OrthogonalTruss}), one support rule for compared frames ({@link
+ * org.phaseframe.structure.SupportRegions}) and the removal of weakly braced joints ({@link
+ * org.phaseframe.structure.WeakNodes}).
  *
  * <p>The analysis itself is unit-agnostic (any consistent set of units); everything that touches
  * gravity, steel grades or the catalogue is SI (m, N, Pa, kg). Uses {@code geom} only.
