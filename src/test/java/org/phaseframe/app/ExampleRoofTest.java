@@ -125,6 +125,9 @@ class ExampleRoofTest {
             assertEquals(g2, totals.get(name)[0], TOL * Math.abs(g2), name + " G2");
             assertEquals(q, totals.get(name)[1], TOL * Math.abs(q), name + " Q");
             assertEquals(totals.get("orthogonal")[2], totals.get(name)[2], TOL * Math.abs(g2), name + " W");
+            // Wind: pressure on the steep part (8 m × 20 m in plan), suction on the flat part (12 m × 20 m).
+            double w = -LoadModel.WIND_PRESSURE * (roof.side() - roof.kinkX()) * roof.side() - LoadModel.WIND_SUCTION * roof.kinkX() * roof.side();
+            assertEquals(w, totals.get(name)[2], TOL * Math.abs(g2), name + " W");
         }
     }
 
@@ -177,6 +180,19 @@ class ExampleRoofTest {
         assertTrue(rep.at("/analysis/sizing/massKg").asDouble() > 0);
         assertTrue(rep.at("/freezeThaw/0/sizedMassKg").asDouble() > 0, rep.get("freezeThaw").toString());
         assertTrue(Files.exists(tmp.resolve("o/results.json")) && Files.exists(tmp.resolve("o/frame.obj")));
+    }
+
+    @Test
+    void fillSizesUnderSelfWeightToo(@TempDir Path tmp) throws Exception {
+        FillCommandTest.Run r = FillCommandTest.run("fill", "resources/meshes/cube.obj", "--particles", "120", "--seed", "3", "--gas-steps", "800",
+                "--liquid-steps", "100", "--solid-steps", "0", "--size", "--out", tmp.toString());
+        assertEquals(0, r.code(), r.err());
+        JsonNode rep = Json.mapper().readTree(tmp.resolve("report.json").toFile());
+        assertEquals("self-weight", rep.at("/loads/model").asText());
+        JsonNode res = Json.mapper().readTree(tmp.resolve("results.json").toFile());
+        assertEquals(rep.at("/analysis/sizing/massKg").asDouble(), res.get("mass").asDouble(), TOL * res.get("mass").asDouble());
+        // The written frame is the sized one: its sections are from the catalogue's lightest that work, not the fill's.
+        assertTrue(Files.readString(tmp.resolve("frame.json")).contains("CHS 33.7x3.2"));
     }
 
     @Test
