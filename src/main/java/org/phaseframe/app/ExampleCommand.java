@@ -49,7 +49,11 @@ final class ExampleCommand implements Main.Command {
 
     /** Radius of the support regions around the support points (m): a bearing's reach. */
     static final double SUPPORT_RADIUS = 0.5;
-    /** Default particles: ~1,000 nodes, a mean member of ~1.7 m in the ~1,900 m³ volume; about a minute per fill here. */
+    /**
+     * Default particles: about 435 nodes and 2,300 members of about 2.4 m in the 1,912 m³ volume —
+     * fine enough to follow the kink and the core, and the whole example (two fills, six
+     * analysis-driven iterations, three sizings) takes a few minutes on a shared 2-core machine.
+     */
     static final int DEFAULT_PARTICLES = 400;
     static final int DEFAULT_FREEZE_THAW = 6;
 

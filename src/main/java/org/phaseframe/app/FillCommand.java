@@ -50,6 +50,13 @@ import org.phaseframe.structure.LoadCase;
  * {@code DIR/particles.csv} and {@code DIR/frame.json}. Every argument and input is checked before
  * anything is written; {@code run SCENARIO.json} takes the same settings from a file.
  *
+ * <p>The frame is analysed under {@code --loads} ({@link LoadModel}: self-weight, or the case
+ * study's roof loads). {@code --size} sizes it ({@link Sizing}) and writes the sized frame and
+ * {@code DIR/results.json}; {@code --support-radius R} also supports the nodes within R of a
+ * supports-file point; sized or analysis-driven frames lose their weak joints first
+ * ({@link org.phaseframe.structure.WeakNodes}). {@code --freeze-thaw-strain analysis} feeds
+ * Equation 2 from the analysis ({@link AnalysisStrains}) instead of the spring model.
+ *
  * <p>{@code --save-session FILE} also saves the run as a session ({@link SessionFile}) at the very
  * end: after a solid has been thawed back to its frozen geometry (the frame), so the session is in
  * the liquid state with zero state steps and the liquid's starting temperature (in the gas state
