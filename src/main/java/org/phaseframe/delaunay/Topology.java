@@ -19,7 +19,9 @@ import java.util.Arrays;
  * <p><b>Cost and reuse.</b> {@link #build} is O(n + T) time; it reuses its arrays (no allocation
  * when rebuilt for the same or a smaller mesh). {@link #neighbourhood} is O(size of the
  * neighbourhood's edges) with a stamped visited array (the thesis's Boolean array, without the
- * clearing cost) and allocates nothing. Not thread-safe (shared scratch); one instance per thread.
+ * clearing cost) and allocates nothing. {@link #buildPairs} lists every k-step pair once (under its
+ * lower index) in CSR form, for loops over pairs such as the liquid's repulsion; it allocates only
+ * when its arrays grow. Not thread-safe (shared scratch); one instance per thread.
  */
 public final class Topology {
 
@@ -37,6 +39,11 @@ public final class Topology {
     private int[] lowCount = new int[0];
     private int[] visited = new int[0];
     private int visitStamp;
+    // k-step pair list (CSR over the lower endpoint), built on demand by buildPairs
+    private int[] pairStart = new int[1];
+    private int[] pairOther = new int[0];
+    private int pairCount;
+    private int[] ring = new int[0];
 
     /** An empty topology; {@link #build} fills it. */
     public Topology() {}
@@ -145,6 +152,7 @@ public final class Topology {
         Arrays.fill(hidden, 0, edgeCount, false);
         Arrays.fill(visited, 0, n, 0);
         visitStamp = 0;
+        pairCount = -1; // no pair list for this graph yet
     }
 
     private void growEdges(int e) {
@@ -240,4 +248,73 @@ public final class Topology {
         }
         return count;
     }
+    /**
+     * Lists every unordered pair of points within k steps of each other (the union of the
+     * {@link #neighbourhood}s, each pair once): the partners j &gt; i of point i are
+     * {@code pairOther()[pairStart()[i] .. pairStart()[i + 1])}, in the breadth-first order of
+     * i's neighbourhood (ring by ring). The same pairs as keeping j &gt; i from
+     * {@code neighbourhood(i, k, skipHidden, ...)}, found at about half the cost: the last ring
+     * only scans the part of each adjacency list above i (the lists are ascending). O(pairs plus
+     * the neighbourhoods' edges); stamped visited array; allocates only when its arrays grow. The
+     * list is valid until the next {@link #build}; hidden flags set later do not update it.
+     *
+     * @return the number of pairs
+     * @throws IllegalArgumentException when k &lt; 1
+     */
+    public int buildPairs(int k, boolean skipHidden) {
+        if (k < 1) throw new IllegalArgumentException("k must be >= 1, got " + k);
+        if (pairStart.length < n + 1) pairStart = new int[n + 1];
+        if (ring.length < n) ring = new int[n];
+        int[] ring = this.ring;
+        int count = 0;
+        pairStart[0] = 0;
+        for (int p = 0; p < n; p++) {
+            if (++visitStamp == Integer.MAX_VALUE) {
+                Arrays.fill(visited, 0, n, 0);
+                visitStamp = 1;
+            }
+            int stamp = visitStamp;
+            visited[p] = stamp;
+            // ring holds every point reached so far (all of them are needed to expand the next
+            // ring); only those above p become pairs
+            int reached = 0, ringStart = 0;
+            for (int step = 1; step <= k; step++) {
+                boolean last = step == k;
+                int from = step == 1 ? -1 : ringStart, to = step == 1 ? 0 : reached;
+                ringStart = reached;
+                for (int q = from; q < to; q++) {
+                    int u = q < 0 ? p : ring[q];
+                    int s = offsets[u], end = offsets[u + 1];
+                    if (last) {
+                        // the ascending list's entries above p: skip the lower part
+                        while (s < end && adjacency[s] <= p) s++;
+                    }
+                    for (; s < end; s++) {
+                        if (skipHidden && hidden[adjacencyEdge[s]]) continue;
+                        int w = adjacency[s];
+                        if (visited[w] == stamp) continue;
+                        visited[w] = stamp;
+                        if (!last) ring[reached++] = w;
+                        if (w > p) {
+                            if (count == pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * count));
+                            pairOther[count++] = w;
+                        }
+                    }
+                }
+                if (!last && reached == ringStart) break; // nothing new: the component is exhausted
+            }
+            pairStart[p + 1] = count;
+        }
+        pairCount = count;
+        return count;
+    }
+
+    /** CSR offsets of the last {@link #buildPairs}, n + 1 entries (live array). */
+    public int[] pairStart() { return pairStart; }
+
+    /** Upper partners of the last {@link #buildPairs}, {@link #pairCount()} entries (live array). */
+    public int[] pairOther() { return pairOther; }
+
+    /** Number of pairs of the last {@link #buildPairs}, or -1 when none was built since {@link #build}. */
+    public int pairCount() { return pairCount; }
 }

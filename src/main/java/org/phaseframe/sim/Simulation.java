@@ -62,7 +62,6 @@ public final class Simulation {
     private final Topology topo = new Topology();
     private final AdaptedFrame frame = new AdaptedFrame();
     private double[] xyz = new double[0];
-    private int[] nbr = new int[0];
     private boolean topologyCurrent;
     private boolean frameCurrent;
     private boolean topologyValid;
@@ -359,7 +358,6 @@ public final class Simulation {
     private void repulsion() {
         Particles p = particles;
         int n = p.size();
-        if (nbr.length < n) nbr = new int[n];
         double ell = spacing();
         double inv = 1 / ell;
         double dt0 = gas.timeStep();
@@ -377,13 +375,15 @@ public final class Simulation {
         }
         double[] sd = surfaceDistance, sl = slack, od = odometer;
         double staleness = CROSSING_STALENESS * ell;
+        // every k-step pair once, under its lower index, in the order of i's neighbourhood
+        topo.buildPairs(k, false);
+        final int[] start = topo.pairStart(), other = topo.pairOther();
+        final double[] x = p.x, y = p.y, z = p.z, fx = p.fx, fy = p.fy, fz = p.fz;
         for (int i = 0; i < n; i++) {
-            int m = topo.neighbourhood(i, k, false, nbr);
-            double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-            for (int q = 0; q < m; q++) {
-                int j = nbr[q];
-                if (j <= i) continue;
-                double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+            double xi = x[i], yi = y[i], zi = z[i];
+            for (int q = start[i], end = start[i + 1]; q < end; q++) {
+                int j = other[q];
+                double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
                 double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
                 if (d == 0) continue;
                 double eff = d;
@@ -401,12 +401,12 @@ public final class Simulation {
                 double a = scale * law.magnitude(eff * inv, cutoff) * 0.5 * (ff[i] + ff[j]);
                 if (a == 0) continue;
                 double s = a / d;
-                p.fx[i] += s * dx;
-                p.fy[i] += s * dy;
-                p.fz[i] += s * dz;
-                p.fx[j] -= s * dx;
-                p.fy[j] -= s * dy;
-                p.fz[j] -= s * dz;
+                fx[i] += s * dx;
+                fy[i] += s * dy;
+                fz[i] += s * dz;
+                fx[j] -= s * dx;
+                fy[j] -= s * dy;
+                fz[j] -= s * dz;
             }
         }
     }

@@ -121,6 +121,53 @@ class TopologyTest {
     }
 
     @Test
+    void pairListsHoldEveryKStepPairOnceInNeighbourhoodOrder() {
+        int n = 1200;
+        double[] xyz = PointSets.random(SEED + 3, n);
+        Delaunay d = new Delaunay();
+        d.build(xyz, n);
+        Topology topo = new Topology();
+        topo.build(d);
+        assertEquals(-1, topo.pairCount(), "no pair list before buildPairs");
+        List<Set<Integer>> adj = new ArrayList<>();
+        for (int p = 0; p < n; p++) adj.add(new TreeSet<>());
+        for (long key : naiveEdges(d)) {
+            int a = (int) (key >>> 32), b = (int) key;
+            adj.get(a).add(b);
+            adj.get(b).add(a);
+        }
+        Set<Long> hidden = new HashSet<>();
+        for (int e = 0; e < topo.edgeCount(); e += 5) {
+            topo.setHidden(e, true);
+            hidden.add(((long) topo.edges()[2 * e] << 32) | topo.edges()[2 * e + 1]);
+        }
+        int[] dest = new int[n];
+        for (boolean skip : new boolean[] {false, true}) {
+            for (int k = 1; k <= 3; k++) {
+                int count = topo.buildPairs(k, skip);
+                assertEquals(count, topo.pairCount());
+                int[] start = topo.pairStart(), other = topo.pairOther();
+                assertEquals(0, start[0]);
+                assertEquals(count, start[n]);
+                long naive = 0;
+                for (int p = 0; p < n; p++) {
+                    // the neighbourhood's partners above p, in its order
+                    int c = topo.neighbourhood(p, k, skip, dest);
+                    List<Integer> expected = new ArrayList<>();
+                    for (int q = 0; q < c; q++) if (dest[q] > p) expected.add(dest[q]);
+                    assertEquals(expected, asList(Arrays.copyOfRange(other, start[p], start[p + 1]), start[p + 1] - start[p]),
+                            "p=" + p + " k=" + k + " skipHidden=" + skip);
+                    for (int w : bfs(adj, p, k, skip ? hidden : Set.of())) if (w > p) naive++;
+                }
+                assertEquals(naive, count, "k=" + k + " skipHidden=" + skip + ": pairs of the naive BFS");
+            }
+        }
+        assertThrows(IllegalArgumentException.class, () -> topo.buildPairs(0, false));
+        topo.build(d);
+        assertEquals(-1, topo.pairCount(), "a rebuild invalidates the pair list");
+    }
+
+    @Test
     void rebuildReusesArrays() {
         int n = 3000;
         double[] xyz = PointSets.random(SEED + 2, n);
