@@ -1,7 +1,5 @@
 package org.phaseframe.sim;
 
-import java.util.Arrays;
-
 /**
  * Remembers, per pair of particles, the length of their connection outside the volume, so that the
  * liquid does not repeat a segment query every step for pairs that hardly moved.
@@ -11,29 +9,29 @@ import java.util.Arrays;
  * moved). The outside length changes by about the endpoints' travel, so the effective distance of
  * the boundary force reduction is off by at most about that bound. Open addressing with linear
  * probing over {@code long} keys; cleared when it fills up. No allocation after construction.
+ * Each slot's key, value and odometer sum sit side by side in one {@code long[]} (32 bytes a slot),
+ * so that a probe and the read that follows it touch one cache line instead of three.
  */
 final class CrossingCache {
 
     private static final long EMPTY = -1L;
-    private long[] keys;
-    private double[] value;
-    private double[] odometerSum;
+    /** Per slot, {@value #STRIDE} longs: key, value bits, odometer-sum bits, unused (alignment). */
+    private static final int STRIDE = 4;
+    private final long[] table;
     private int size;
     private int mask;
     private long hits, misses;
 
     CrossingCache(int capacityPow2) {
         int cap = Integer.highestOneBit(Math.max(1024, capacityPow2));
-        keys = new long[cap];
-        value = new double[cap];
-        odometerSum = new double[cap];
+        table = new long[STRIDE * cap];
         mask = cap - 1;
-        Arrays.fill(keys, EMPTY);
+        clear();
     }
 
     /** Forgets everything (particles were added, removed or renumbered). */
     void clear() {
-        Arrays.fill(keys, EMPTY);
+        for (int h = 0; h < table.length; h += STRIDE) table[h] = EMPTY;
         size = 0;
     }
 
@@ -45,7 +43,7 @@ final class CrossingCache {
         long key = ((long) i << 32) | (j & 0xFFFFFFFFL);
         int h = (int) (mix(key) & mask);
         while (true) {
-            long k = keys[h];
+            long k = table[STRIDE * h];
             if (k == key) return h;
             if (k == EMPTY) return ~h;
             h = (h + 1) & mask;
@@ -58,12 +56,13 @@ final class CrossingCache {
             misses++;
             return Double.NaN;
         }
-        if (od - odometerSum[slot] >= staleness) {
+        int o = STRIDE * slot;
+        if (od - Double.longBitsToDouble(table[o + 2]) >= staleness) {
             misses++;
             return Double.NaN;
         }
         hits++;
-        return value[slot];
+        return Double.longBitsToDouble(table[o + 1]);
     }
 
     /** Stores a freshly computed outside length for pair (i, j). */
@@ -74,11 +73,11 @@ final class CrossingCache {
                 slot = find(i, j);
             }
             slot = ~slot;
-            keys[slot] = ((long) i << 32) | (j & 0xFFFFFFFFL);
+            table[STRIDE * slot] = ((long) i << 32) | (j & 0xFFFFFFFFL);
             size++;
         }
-        value[slot] = outside;
-        odometerSum[slot] = od;
+        table[STRIDE * slot + 1] = Double.doubleToRawLongBits(outside);
+        table[STRIDE * slot + 2] = Double.doubleToRawLongBits(od);
     }
 
     long hits() { return hits; }
@@ -92,12 +91,13 @@ final class CrossingCache {
         long[] k = new long[size];
         double[] v = new double[size], o = new double[size];
         int c = 0;
-        for (int h = 0; h < keys.length; h++) {
-            if (keys[h] == EMPTY) continue;
+        for (int h = 0; h <= mask; h++) {
+            long key = table[STRIDE * h];
+            if (key == EMPTY) continue;
             slots[c] = h;
-            k[c] = keys[h];
-            v[c] = value[h];
-            o[c] = odometerSum[h];
+            k[c] = key;
+            v[c] = Double.longBitsToDouble(table[STRIDE * h + 1]);
+            o[c] = Double.longBitsToDouble(table[STRIDE * h + 2]);
             c++;
         }
         if (c != size) throw new IllegalStateException("crossing cache holds " + c + " entries but counts " + size);
@@ -124,10 +124,10 @@ final class CrossingCache {
             int h = st.cacheSlots[e];
             long key = st.cacheKeys[e];
             if (h < 0 || h >= cap) throw new IllegalArgumentException("crossing cache slot " + h + " out of range");
-            if (key == EMPTY || c.keys[h] != EMPTY) throw new IllegalArgumentException("crossing cache slot " + h + " repeated or empty");
-            c.keys[h] = key;
-            c.value[h] = st.cacheValues[e];
-            c.odometerSum[h] = st.cacheOdometers[e];
+            if (key == EMPTY || c.table[STRIDE * h] != EMPTY) throw new IllegalArgumentException("crossing cache slot " + h + " repeated or empty");
+            c.table[STRIDE * h] = key;
+            c.table[STRIDE * h + 1] = Double.doubleToRawLongBits(st.cacheValues[e]);
+            c.table[STRIDE * h + 2] = Double.doubleToRawLongBits(st.cacheOdometers[e]);
         }
         for (int e = 0; e < m; e++) {
             long key = st.cacheKeys[e];
