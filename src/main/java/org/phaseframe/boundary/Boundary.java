@@ -200,6 +200,38 @@ public final class Boundary {
         return tree.faceOf[slot];
     }
 
+    /**
+     * Length (m) of the segment a–b outside the fillable region: {@code (1 − tExit − tEnter)·|ab|},
+     * clamped at 0, where tExit is the {@link #firstHit} parameter of a → b and tEnter that of
+     * b → a (0 when b → a crosses nothing); 0 when a → b crosses no face from inside. So it is exact
+     * for a segment from inside that leaves the volume once (the adapted filter's and the boundary
+     * force reduction's connections), and 0 for a segment that stays inside. The same values as two
+     * {@link #firstHit} calls, but every segment walks the occupancy grid (the walk is linear in the
+     * cells crossed, at most the grid's dimensions, and on the liquid's near-surface connections
+     * cheaper than the BVH). No allocation after the thread's first query; thread-safe.
+     */
+    public double outsideLength(double ax, double ay, double az, double bx, double by, double bz) {
+        double tExit = walkFirstHit(ax, ay, az, bx, by, bz);
+        if (Double.isNaN(tExit)) return 0;
+        double tEnter = walkFirstHit(bx, by, bz, ax, ay, az);
+        if (Double.isNaN(tEnter)) tEnter = 0;
+        double len = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
+        return Math.max(0, 1 - tExit - tEnter) * len;
+    }
+
+    /** The t in [0, 1] of {@link #firstHit}(p, q), or NaN when it returns -1; walks the grid at any length. */
+    private double walkFirstHit(double px, double py, double pz, double qx, double qy, double qz) {
+        double dx = qx - px, dy = qy - py, dz = qz - pz;
+        if (dx == 0 && dy == 0 && dz == 0) return Double.NaN;
+        double ex = px + dx, ey = py + dy, ez = pz + dz;
+        if (grid.clear(Math.min(px, ex), Math.min(py, ey), Math.min(pz, ez), Math.max(px, ex), Math.max(py, ey), Math.max(pz, ez))) {
+            return Double.NaN;
+        }
+        Scratch s = tree.scratch.get();
+        int slot = tree.hit(px, py, pz, dx, dy, dz, 0, 1, true, Double.POSITIVE_INFINITY, s);
+        return slot < 0 ? Double.NaN : Watertight.clamp01(s.hit[0]);
+    }
+
     /** Reference for tests: {@link #firstHit} over every face without the BVH or the grid (O(F)). Same triangle test. */
     int firstHitBruteForce(double px, double py, double pz, double qx, double qy, double qz, double[] out) {
         return tree.firstHitBruteForce(px, py, pz, qx, qy, qz, out);

@@ -96,6 +96,17 @@ final class Bvh {
      */
     int hit(double px, double py, double pz, double dx, double dy, double dz,
             double tmin, double tmax, boolean gridChecked, Scratch s) {
+        return hit(px, py, pz, dx, dy, dz, tmin, tmax, gridChecked, OccupancyGrid.WALK_CELLS, s);
+    }
+
+    /**
+     * {@link #hit(double, double, double, double, double, double, double, double, boolean, Scratch)}
+     * with the walk's length limit given: segments whose box spans at most {@code walkCells} grid
+     * cells (summed over the axes) walk the grid. Both paths give the same t (the same arithmetic
+     * on the same faces); where two faces tie at the first crossing they may report different ones.
+     */
+    int hit(double px, double py, double pz, double dx, double dy, double dz,
+            double tmin, double tmax, boolean gridChecked, double walkCells, Scratch s) {
         // the segment's bounding box over [tmin, tmax] (for the grid and for box overlap)
         double sx0 = px + tmin * dx, sx1 = px + tmax * dx, sy0 = py + tmin * dy, sy1 = py + tmax * dy;
         double sz0 = pz + tmin * dz, sz1 = pz + tmax * dz;
@@ -131,7 +142,7 @@ final class Bvh {
         final double slack = planeSlack + 0x1p-22 * (Math.abs(px) + Math.abs(py) + Math.abs(pz) + maxAbs
                 + (Math.abs(tmin) + Math.abs(tmax)) * (Math.abs(dx) + Math.abs(dy) + Math.abs(dz)));
         // Short segments walk the grid cells they pass through and test those cells' faces.
-        if (grid.walkable(hix - lox + (hiy - loy) + (hiz - loz))) {
+        if (grid.walkable(hix - lox + (hiy - loy) + (hiz - loz), walkCells)) {
             return grid.walk(px, py, pz, dx, dy, dz, tmin, tmax, x0, x1, x2, y0, y1, y2, z0, z1, z2, slack, s);
         }
         // Slab inverses; a zero component gets a huge finite inverse so that no 0 * inf = NaN arises.

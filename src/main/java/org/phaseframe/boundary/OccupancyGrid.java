@@ -156,9 +156,9 @@ final class OccupancyGrid {
         return c <= 0 ? 0 : (c >= n - 1 ? n - 1 : (int) c);
     }
 
-    /** Whether a segment whose box has this extent (summed over the axes, m) should walk the grid. */
-    boolean walkable(double boxExtentSum) {
-        return gridWalk && boxExtentSum <= WALK_CELLS * h;
+    /** Whether a segment whose box has this extent (summed over the axes, m) may walk the grid, given a limit in cells. */
+    boolean walkable(double boxExtentSum, double maxCells) {
+        return gridWalk && boxExtentSum <= maxCells * h;
     }
 
     /**

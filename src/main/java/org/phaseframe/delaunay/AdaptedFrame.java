@@ -42,7 +42,6 @@ public final class AdaptedFrame {
     private int hiddenMemberCount;
     private int[] queue = new int[0];
     private boolean[] queued = new boolean[0];
-    private final double[] hit = new double[4];
 
     /**
      * Classifies the edges and tetrahedra of {@code d} (whose edge graph is {@code topo}) against
@@ -102,16 +101,10 @@ public final class AdaptedFrame {
 
     /**
      * Length of segment i–j outside the volume (m), 0 when it stays inside. Shared by the adapted
-     * filter and the boundary force reduction. No allocation.
+     * filter and the boundary force reduction: {@link Boundary#outsideLength}. No allocation.
      */
     public double outsideLength(Boundary boundary, double[] p, int i, int j) {
-        double ax = p[3 * i], ay = p[3 * i + 1], az = p[3 * i + 2];
-        double bx = p[3 * j], by = p[3 * j + 1], bz = p[3 * j + 2];
-        if (boundary.firstHit(ax, ay, az, bx, by, bz, hit) < 0) return 0;
-        double tExit = hit[0];
-        double tEnter = boundary.firstHit(bx, by, bz, ax, ay, az, hit) < 0 ? 0 : hit[0];
-        double len = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
-        return Math.max(0, 1 - tExit - tEnter) * len;
+        return boundary.outsideLength(p[3 * i], p[3 * i + 1], p[3 * i + 2], p[3 * j], p[3 * j + 1], p[3 * j + 2]);
     }
 
     private void peel(Delaunay d, Boundary boundary, double minRatio) {
