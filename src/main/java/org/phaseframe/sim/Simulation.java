@@ -355,7 +355,11 @@ public final class Simulation {
         integrate(1 - liquid.damping(), gas.timeStep());
     }
 
-    private void repulsion() {
+    /**
+     * Adds the k-step repulsion, with the boundary force reduction, to the forces (m/s², unit mass).
+     * Needs a current topology. Package-private for the differential test against a plain reference.
+     */
+    void repulsion() {
         Particles p = particles;
         int n = p.size();
         double ell = spacing();

@@ -1,0 +1,115 @@
+package org.phaseframe.sim;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.TreeSet;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.phaseframe.boundary.Boundary;
+import org.phaseframe.delaunay.Delaunay;
+import org.phaseframe.geom.Progress;
+import org.phaseframe.io.VolumeLoader;
+
+/**
+ * The liquid's repulsion (pair list, distance filter, crossing cache, grid-walk outside lengths)
+ * against a plain reference: every pair within k steps of the tetrahedralisation found by its own
+ * breadth-first search over the tetrahedra, the outside length of every pair from two uncached
+ * {@link Boundary#firstHit} queries (no distance filter), and the forces summed pair by pair.
+ */
+class RepulsionTest {
+
+    /**
+     * Agreement per force component, relative to the sum of the magnitudes of its terms. The two
+     * computations differ only in summation order (about 80 terms per particle): reordering n
+     * terms moves a sum by at most about n·2^-53 of the sum of their magnitudes (≈ 1e-14 here),
+     * so 1e-12 leaves a wide margin yet catches any pair missed, doubled or given a wrong length
+     * (one pair is at least about 1e-3 of the sum).
+     */
+    private static final double REL = 1e-12;
+
+    @ParameterizedTest
+    @ValueSource(ints = {1, 2, 3})
+    void matchesPlainReferenceOnFixedSeedLiquid(int k) throws Exception {
+        VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
+        Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
+        Rng rng = new Rng(77);
+        int n = 1500;
+        Particles p = new Particles(n);
+        Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(n, p, b, rng);
+        Simulation sim = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
+        sim.setLiquid(sim.liquid().withInfluenceSteps(k));
+        sim.run(1000, Progress.NONE);
+        sim.setState(State.LIQUID);
+        sim.run(30, Progress.NONE); // particles pressed against the surface, many connections through it
+        sim.particlesChanged(); // empty crossing cache, fresh surface distances: every length exact
+        assertTrue(sim.updateTopology());
+        for (int i = 0; i < n; i++) p.fx[i] = p.fy[i] = p.fz[i] = 0;
+        sim.repulsion();
+
+        double[] rx = new double[n], ry = new double[n], rz = new double[n];
+        double[] ax = new double[n], ay = new double[n], az = new double[n]; // sums of |terms|
+        List<TreeSet<Integer>> adj = adjacency(sim.delaunay(), n);
+        LiquidParameters lq = sim.liquid();
+        double ell = sim.spacing(), dt0 = sim.gas().timeStep();
+        double scale = lq.forceFactor() * ell / (dt0 * dt0), extra = lq.boundaryReduction() - 1;
+        double[] h1 = new double[4], h2 = new double[4];
+        int crossing = 0, pairs = 0;
+        for (int i = 0; i < n; i++) {
+            for (int j : within(adj, i, k)) {
+                if (j <= i) continue;
+                pairs++;
+                double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+                double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                double out = 0;
+                if (b.firstHit(p.x[i], p.y[i], p.z[i], p.x[j], p.y[j], p.z[j], h1) >= 0) {
+                    double tEnter = b.firstHit(p.x[j], p.y[j], p.z[j], p.x[i], p.y[i], p.z[i], h2) >= 0 ? h2[0] : 0;
+                    out = Math.max(0, 1 - h1[0] - tEnter) * d;
+                }
+                if (out > 0) crossing++;
+                double eff = d + extra * out;
+                double s = scale * lq.forceLaw().magnitude(eff / ell, lq.cutoff()) * 0.5 * (p.forceFactor[i] + p.forceFactor[j]) / d;
+                rx[i] += s * dx; rx[j] -= s * dx; ax[i] += Math.abs(s * dx); ax[j] += Math.abs(s * dx);
+                ry[i] += s * dy; ry[j] -= s * dy; ay[i] += Math.abs(s * dy); ay[j] += Math.abs(s * dy);
+                rz[i] += s * dz; rz[j] -= s * dz; az[i] += Math.abs(s * dz); az[j] += Math.abs(s * dz);
+            }
+        }
+        assertTrue(crossing > pairs / 100, "too few connections through the boundary to be a test: " + crossing + " of " + pairs);
+        assertTrue(sim.crossingTests() > 0);
+        for (int i = 0; i < n; i++) {
+            assertEquals(rx[i], p.fx[i], REL * ax[i] + Double.MIN_VALUE, "fx of particle " + i);
+            assertEquals(ry[i], p.fy[i], REL * ay[i] + Double.MIN_VALUE, "fy of particle " + i);
+            assertEquals(rz[i], p.fz[i], REL * az[i] + Double.MIN_VALUE, "fz of particle " + i);
+        }
+    }
+
+    /** Edge neighbours from the tetrahedra. */
+    private static List<TreeSet<Integer>> adjacency(Delaunay d, int n) {
+        List<TreeSet<Integer>> adj = new ArrayList<>();
+        for (int i = 0; i < n; i++) adj.add(new TreeSet<>());
+        int[] t = d.tetrahedra();
+        for (int s = 0; s < d.tetrahedronCount(); s++) {
+            for (int a = 0; a < 4; a++) {
+                for (int c = 0; c < 4; c++) if (a != c) adj.get(t[4 * s + a]).add(t[4 * s + c]);
+            }
+        }
+        return adj;
+    }
+
+    /** Points within k edges of i (excluding i), by breadth-first search. */
+    private static TreeSet<Integer> within(List<TreeSet<Integer>> adj, int i, int k) {
+        TreeSet<Integer> seen = new TreeSet<>(), ring = new TreeSet<>();
+        seen.add(i);
+        ring.add(i);
+        for (int step = 0; step < k; step++) {
+            TreeSet<Integer> next = new TreeSet<>();
+            for (int u : ring) for (int w : adj.get(u)) if (seen.add(w)) next.add(w);
+            ring = next;
+        }
+        seen.remove(i);
+        return seen;
+    }
+}
