@@ -19,6 +19,8 @@ final class CrossingCache {
     private static final int STRIDE = 4;
     private final long[] table;
     private int size;
+    /** Incremented by every {@link #clear}: copies of entries taken in another generation are void. */
+    private int generation;
     private int mask;
     private long hits, misses;
 
@@ -33,6 +35,7 @@ final class CrossingCache {
     void clear() {
         for (int h = 0; h < table.length; h += STRIDE) table[h] = EMPTY;
         size = 0;
+        generation++;
     }
 
     /**
@@ -64,6 +67,25 @@ final class CrossingCache {
         hits++;
         return Double.longBitsToDouble(table[o + 1]);
     }
+
+    /**
+     * {@link #get} for a copy of an entry taken earlier (its value and odometer sum, in the current
+     * {@link #generation}): the same answer and the same hit/miss count, without the probe.
+     */
+    double getCopy(double value, double odometerSumAtPut, double od, double staleness) {
+        if (od - odometerSumAtPut >= staleness) {
+            misses++;
+            return Double.NaN;
+        }
+        hits++;
+        return value;
+    }
+
+    /** The odometer sum stored in occupied slot {@code slot}. */
+    double odometerAt(int slot) { return Double.longBitsToDouble(table[STRIDE * slot + 2]); }
+
+    /** The number of {@link #clear}s so far: entries copied in this generation are still in the table. */
+    int generation() { return generation; }
 
     /** Stores a freshly computed outside length for pair (i, j). */
     void put(int slot, int i, int j, double outside, double od) {

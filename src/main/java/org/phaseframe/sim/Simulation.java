@@ -76,6 +76,21 @@ public final class Simulation {
     private double[] odometer = new double[0];
     private CrossingCache crossingCache = new CrossingCache(1 << 16);
 
+    // Copies of the crossing cache's entries for the last repulsion's pair list (value, odometer sum,
+    // cache generation; -1 when none), so that a pair still listed reads them in sequence instead of
+    // probing the hash table: the same answers, since each pair is looked up once per step and a
+    // clear bumps the generation. Derived state, not exported.
+    private int[] memoStart = new int[1], memoOther = new int[0], memoGen = new int[0];
+    private double[] memoValue = new double[0], memoOdometer = new double[0];
+    private int[] curGen = new int[0];
+    private double[] curValue = new double[0], curOdometer = new double[0];
+    private int[] where = new int[0], whereStamp = new int[0];
+    private int whereClock;
+    private CrossingCache memoCache;
+    private int memoN = -1;
+    /** Whether repulsion reads the copies (false: always probe the table); for the equivalence test. */
+    boolean pairMemo = true;
+
     /** Travel (in spacings) of a pair's two particles after which its cached outside length is recomputed. */
     static final double CROSSING_STALENESS = 0.05;
 
@@ -380,25 +395,74 @@ public final class Simulation {
         double[] sd = surfaceDistance, sl = slack, od = odometer;
         double staleness = CROSSING_STALENESS * ell;
         // every k-step pair once, under its lower index, in the order of i's neighbourhood
-        topo.buildPairs(k, false);
+        int pairs = topo.buildPairs(k, false);
         final int[] start = topo.pairStart(), other = topo.pairOther();
         final double[] x = p.x, y = p.y, z = p.z, fx = p.fx, fy = p.fy, fz = p.fz;
+        if (curGen.length < pairs || curValue.length < pairs || curOdometer.length < pairs) {
+            int cap = pairs + pairs / 4;
+            curGen = new int[cap];
+            curValue = new double[cap];
+            curOdometer = new double[cap];
+        }
+        if (where.length < n) {
+            where = new int[n];
+            whereStamp = new int[n];
+            whereClock = 0;
+        }
+        final CrossingCache cache = crossingCache;
+        boolean memo = pairMemo && extra > 0 && memoCache == cache && memoN == n;
         for (int i = 0; i < n; i++) {
             double xi = x[i], yi = y[i], zi = z[i];
+            int stamp = 0;
+            if (memo) { // where last step's pair (i, j) sits in the copies
+                if (++whereClock == Integer.MAX_VALUE) {
+                    Arrays.fill(whereStamp, 0);
+                    whereClock = 1;
+                }
+                stamp = whereClock;
+                for (int q = memoStart[i], end = memoStart[i + 1]; q < end; q++) {
+                    int j = memoOther[q];
+                    where[j] = q;
+                    whereStamp[j] = stamp;
+                }
+            }
             for (int q = start[i], end = start[i + 1]; q < end; q++) {
                 int j = other[q];
+                curGen[q] = -1;
                 double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
                 double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
                 if (d == 0) continue;
                 double eff = d;
                 if (extra > 0 && (sd[i] - sl[i]) + (sd[j] - sl[j]) <= d) {
                     double travel = od[i] + od[j];
-                    int slot = crossingCache.find(i, j);
-                    double out = crossingCache.get(slot, travel, staleness);
+                    int gen = cache.generation();
+                    int slot = Integer.MIN_VALUE; // not probed
+                    double out;
+                    int m = memo && whereStamp[j] == stamp ? where[j] : -1;
+                    if (m >= 0 && memoGen[m] == gen) {
+                        out = cache.getCopy(memoValue[m], memoOdometer[m], travel, staleness);
+                        if (!Double.isNaN(out)) {
+                            curValue[q] = out;
+                            curOdometer[q] = memoOdometer[m];
+                            curGen[q] = gen;
+                        }
+                    } else {
+                        slot = cache.find(i, j);
+                        out = cache.get(slot, travel, staleness);
+                        if (!Double.isNaN(out)) {
+                            curValue[q] = out;
+                            curOdometer[q] = cache.odometerAt(slot);
+                            curGen[q] = gen;
+                        }
+                    }
                     if (Double.isNaN(out)) {
                         crossingTests++;
                         out = frame.outsideLength(boundary, xyz, i, j);
-                        crossingCache.put(slot, i, j, out, travel);
+                        if (slot == Integer.MIN_VALUE) slot = cache.find(i, j);
+                        cache.put(slot, i, j, out, travel);
+                        curValue[q] = out;
+                        curOdometer[q] = travel;
+                        curGen[q] = cache.generation();
                     }
                     eff += extra * out;
                 }
@@ -413,6 +477,16 @@ public final class Simulation {
                 fz[j] -= s * dz;
             }
         }
+        // keep this step's pair list and copies for the next step
+        if (memoStart.length < n + 1) memoStart = new int[n + 1];
+        System.arraycopy(start, 0, memoStart, 0, n + 1);
+        if (memoOther.length < pairs) memoOther = new int[curGen.length];
+        System.arraycopy(other, 0, memoOther, 0, pairs);
+        int[] g = memoGen; memoGen = curGen; curGen = g; // swapped; regrown above when too short
+        double[] v = memoValue; memoValue = curValue; curValue = v;
+        double[] o = memoOdometer; memoOdometer = curOdometer; curOdometer = o;
+        memoCache = cache;
+        memoN = n;
     }
 
     private void refreshSurfaceDistances() {

@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.phaseframe.boundary.Boundary;
@@ -84,6 +85,45 @@ class RepulsionTest {
             assertEquals(ry[i], p.fy[i], REL * ay[i] + Double.MIN_VALUE, "fy of particle " + i);
             assertEquals(rz[i], p.fz[i], REL * az[i] + Double.MIN_VALUE, "fz of particle " + i);
         }
+    }
+
+    /**
+     * The copies of the crossing cache's entries carried along the pair list give exactly the
+     * table's answers: two runs from one seed, one probing the table for every pair, stay equal
+     * bit for bit, with the same exact tests and cache hits, across steps, a cache clear and
+     * deleted particles.
+     */
+    @Test
+    void carriedCacheEntriesChangeNothing() throws Exception {
+        VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
+        Simulation[] sims = new Simulation[2];
+        for (int r = 0; r < 2; r++) {
+            Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
+            Rng rng = new Rng(91);
+            Particles p = new Particles(1200);
+            Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(1200, p, b, rng);
+            sims[r] = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
+            sims[r].pairMemo = r == 0;
+            sims[r].run(800, Progress.NONE);
+            sims[r].setState(State.LIQUID);
+        }
+        for (int s = 0; s < 60; s++) {
+            if (s == 25) for (Simulation sim : sims) sim.particlesChanged();
+            if (s == 40) for (Simulation sim : sims) sim.deleteRandom(30);
+            for (Simulation sim : sims) sim.step();
+            SimulationState a = sims[0].exportState(), c = sims[1].exportState();
+            assertEquals(c.crossingTests, a.crossingTests, "exact tests after step " + s);
+            assertEquals(c.cacheHits, a.cacheHits, "cache hits after step " + s);
+            assertEquals(c.cacheMisses, a.cacheMisses, "cache misses after step " + s);
+            Particles p = sims[0].particles(), q = sims[1].particles();
+            for (int i = 0; i < p.size(); i++) {
+                assertEquals(q.x[i], p.x[i], 0.0, "x of particle " + i + " after step " + s);
+                assertEquals(q.y[i], p.y[i], 0.0);
+                assertEquals(q.z[i], p.z[i], 0.0);
+            }
+        }
+        SimulationState a = sims[0].exportState();
+        assertTrue(a.cacheHits > 100_000 && a.crossingTests > 10_000, "the cache must be exercised: " + a.cacheHits + " hits, " + a.crossingTests + " exact tests");
     }
 
     /** Edge neighbours from the tetrahedra. */
