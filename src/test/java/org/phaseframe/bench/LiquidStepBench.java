@@ -25,7 +25,7 @@ import org.phaseframe.sim.Simulation;
 /**
  * One liquid step on the bunny with the default settings (DT rebuilt every step, 2-step influence,
  * boundary force reduction): Delaunay, edge graph, repulsion, bounce. Targets: 30 steps/s at 5,000
- * particles, 5 steps/s at 20,000.
+ * particles, 5 steps/s at 20,000. {@link #delaunayAndTopology} times the DT part alone.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.Throughput)
@@ -57,5 +57,16 @@ public class LiquidStepBench {
     public long liquidStepBunny() {
         sim.step();
         return sim.steps();
+    }
+
+    /**
+     * The Delaunay rebuild and edge graph of the same state alone ({@code particlesChanged} marks
+     * the topology stale without moving anything), so that a step's time outside the DT is
+     * {@code 1 / liquidStepBunny − delaunayAndTopology}.
+     */
+    @Benchmark
+    public boolean delaunayAndTopology() {
+        sim.particlesChanged();
+        return sim.updateTopology();
     }
 }
