@@ -288,6 +288,19 @@ public final class Topology {
                     if (last) {
                         // the ascending list's entries above p: skip the lower part
                         while (s < end && adjacency[s] <= p) s++;
+                        if (!skipHidden) {
+                            // branch-free: write every entry, keep it (advance) only when new
+                            if (count + (end - s) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - s)));
+                            final int[] out = pairOther, vis = visited, adj = adjacency;
+                            for (; s < end; s++) {
+                                int w = adj[s];
+                                int fresh = vis[w] != stamp ? 1 : 0;
+                                vis[w] = stamp;
+                                out[count] = w;
+                                count += fresh;
+                            }
+                            continue;
+                        }
                     }
                     for (; s < end; s++) {
                         if (skipHidden && hidden[adjacencyEdge[s]]) continue;
