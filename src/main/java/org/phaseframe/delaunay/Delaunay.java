@@ -79,6 +79,13 @@ public final class Delaunay {
     private int mergedCount;
     private long[] keys = new long[0];
     private int[] order = new int[0];
+    /** Perturbation priority per rank: orig itself, or the caller's priorities of the input (see the hole builds of the update). */
+    private int[] prio = orig;
+    private int[] prioRank = new int[0];
+    /** Priority per input index for the next build, or null for the input index itself. */
+    private int[] priority;
+    /** For a hole build: the main mesh's rank of each input point. */
+    private int[] owner;
 
     // mesh: slots of 4 vertices (ranks, or INFINITE) and 4 neighbours (slots)
     /** Per slot t: vertices at [8t, 8t+4), neighbour slots at [8t+4, 8t+8) (one cache line per two). */
@@ -120,6 +127,11 @@ public final class Delaunay {
     // statistics of the last build
     private long walkSteps, conflictTests, exactCalls, fallbackScans;
     private double buildSeconds;
+    private final double[] box = new double[6];
+    /** Whether the slot mesh holds the Delaunay tetrahedralisation of the last input, no point merged. */
+    private boolean updatable;
+    /** The mergeDistance argument of the last build (the update keeps the same rule). */
+    private double mergeRequest;
 
     /** An empty tetrahedralisation; {@link #build} fills it. */
     public Delaunay() {}
@@ -143,30 +155,21 @@ public final class Delaunay {
     public void build(double[] xyz, int n, double mergeDistance, Progress progress) {
         long t0 = System.nanoTime();
         long exact0 = Predicates.exactCalls();
-        if (n < 0 || 3L * n > xyz.length) throw new IllegalArgumentException("n = " + n + " but xyz holds " + xyz.length / 3 + " points");
+        updatable = false;
+        checkInput(xyz, n);
         this.input = xyz;
         this.n = n;
         walkSteps = conflictTests = fallbackScans = 0;
         tetCount = hullCount = mergedCount = 0;
         if (n < 4) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.TOO_FEW_POINTS,
                 "a tetrahedralisation needs at least 4 points, got " + n);
-        double minX = Double.POSITIVE_INFINITY, minY = minX, minZ = minX;
-        double maxX = Double.NEGATIVE_INFINITY, maxY = maxX, maxZ = maxX;
-        for (int i = 0; i < n; i++) {
-            double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
-            if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
-                throw new IllegalArgumentException("point " + i + " has a non-finite coordinate (" + x + ", " + y + ", " + z + ")");
-            }
-            minX = Math.min(minX, x); maxX = Math.max(maxX, x);
-            minY = Math.min(minY, y); maxY = Math.max(maxY, y);
-            minZ = Math.min(minZ, z); maxZ = Math.max(maxZ, z);
-        }
-        double dx = maxX - minX, dy = maxY - minY, dz = maxZ - minZ;
-        double diagonal = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        double diagonal = bounds(xyz, n);
+        double minX = box[0], minY = box[1], minZ = box[2], dx = box[3] - minX, dy = box[4] - minY, dz = box[5] - minZ;
         if (!(diagonal > 0)) throw new DegeneratePointSetException(DegeneratePointSetException.Reason.ALL_COINCIDENT,
                 "all " + n + " points coincide");
         double md = mergeDistance < 0 ? Tolerances.forScale(diagonal).weld() : mergeDistance;
         mergeDistance2 = md * md;
+        mergeRequest = mergeDistance;
 
         ensurePointCapacity(n);
         brioOrder(xyz, n, minX, minY, minZ, Math.max(dx, Math.max(dy, dz)));
@@ -179,6 +182,13 @@ public final class Delaunay {
         rng = 0x9E3779B97F4A7C15L;
 
         int start = initialSimplex();
+        if (priority == null) {
+            prio = orig;
+        } else {
+            if (prioRank.length < n) prioRank = new int[n];
+            for (int r = 0; r < n; r++) prioRank[r] = priority[orig[r]];
+            prio = prioRank;
+        }
         for (int r = start; r < n; r++) {
             insert(r);
             if (progress != null && (r & (PROGRESS_EVERY - 1)) == 0 && !progress.update(r, n)) {
@@ -186,8 +196,34 @@ public final class Delaunay {
             }
         }
         compact();
+        updatable = mergedCount == 0;
         exactCalls = Predicates.exactCalls() - exact0;
         buildSeconds = (System.nanoTime() - t0) * 1e-9;
+    }
+
+    private static void checkInput(double[] xyz, int n) {
+        if (n < 0 || 3L * n > xyz.length) throw new IllegalArgumentException("n = " + n + " but xyz holds " + xyz.length / 3 + " points");
+    }
+
+    /**
+     * Bounding box of the first n points into {@link #box} (min x, y, z, max x, y, z); returns its
+     * diagonal. Throws {@link IllegalArgumentException} naming the first non-finite point.
+     */
+    private double bounds(double[] xyz, int n) {
+        double minX = Double.POSITIVE_INFINITY, minY = minX, minZ = minX;
+        double maxX = Double.NEGATIVE_INFINITY, maxY = maxX, maxZ = maxX;
+        for (int i = 0; i < n; i++) {
+            double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+            if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
+                throw new IllegalArgumentException("point " + i + " has a non-finite coordinate (" + x + ", " + y + ", " + z + ")");
+            }
+            minX = Math.min(minX, x); maxX = Math.max(maxX, x);
+            minY = Math.min(minY, y); maxY = Math.max(maxY, y);
+            minZ = Math.min(minZ, z); maxZ = Math.max(maxZ, z);
+        }
+        box[0] = minX; box[1] = minY; box[2] = minZ; box[3] = maxX; box[4] = maxY; box[5] = maxZ;
+        double dx = maxX - minX, dy = maxY - minY, dz = maxZ - minZ;
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
     // ------------------------------------------------------------------ results
@@ -243,11 +279,727 @@ public final class Delaunay {
     public record Stats(int points, int vertices, int tetrahedra, int hullFaces, int merged, long walkSteps,
                         long conflictTests, long exactCalls, long fallbackScans, double seconds) {}
 
+    // ------------------------------------------------------------------ update of moved points
+
+    /** Why an {@link #update} rebuilt instead of repairing the previous tetrahedralisation. */
+    public enum Fallback {
+        /** Not a fallback: the previous tetrahedralisation was repaired by flips. */
+        NONE,
+        /** Nothing to repair: first call, another n or merge rule, or the last build failed. */
+        NO_PREVIOUS,
+        /** The last build merged points; only a rebuild decides merges exactly as a build does. */
+        MERGED,
+        /** A moved tetrahedron is flat or inverted (exact orient3d). */
+        INVERTED,
+        /** The moved hull is not star-shaped from the reference point inside it. */
+        HULL,
+        /** A face that is not locally Delaunay could not be flipped away (Lawson flips stuck). */
+        STUCK,
+        /** The flips exceeded their bound. */
+        FLIP_LIMIT,
+        /** A held-back vertex could not be removed for reinsertion (degenerate link). */
+        RELOCATION,
+        /** Two vertices came within the merge distance. */
+        NEAR_DUPLICATE,
+        /** The embedding certificate (one hull crossing on a ray from the reference point) failed. */
+        FOLDED
+    }
+
+    /**
+     * Figures of the updates since construction (cumulative).
+     *
+     * @param updates      calls of {@link #update}
+     * @param repaired     updates answered by flips, without a rebuild
+     * @param fallbacks    updates that rebuilt, per {@link Fallback} ordinal in {@code byReason}
+     * @param lastFallback the reason of the last update ({@link Fallback#NONE} when it repaired)
+     * @param flips23      2-3 flips (one face → three tetrahedra)
+     * @param flips32      3-2 flips (one edge of degree 3 removed)
+     * @param flips44      4-4 flips (coplanar configurations, including hull 2-2 flips)
+     * @param relocated    vertices held back because the move inverted a cell around them, then
+     *                     removed and reinserted at their new position
+     * @param retries      restarts of the flips from the moved mesh with the vertices of stuck
+     *                     faces held back as well
+     */
+    public record UpdateStats(long updates, long repaired, long fallbacks, long[] byReason, Fallback lastFallback,
+                              long flips23, long flips32, long flips44, long relocated, long retries) {
+        @Override
+        public String toString() {
+            StringBuilder b = new StringBuilder("updates=" + updates + " repaired=" + repaired + " fallbacks=" + fallbacks);
+            for (Fallback f : Fallback.values()) if (byReason[f.ordinal()] > 0) b.append(' ').append(f).append('=').append(byReason[f.ordinal()]);
+            return b.append(" last=").append(lastFallback).append(" flips23=").append(flips23).append(" flips32=").append(flips32)
+                    .append(" flips44=").append(flips44).append(" relocated=").append(relocated).append(" retries=").append(retries).toString();
+        }
+
+        /** Fallbacks for one reason. */
+        public long fallbacks(Fallback reason) { return byReason[reason.ordinal()]; }
+    }
+
+    private long updates, repairedUpdates, fallbackUpdates, flips23, flips32, flips44;
+    private final long[] fallbackBy = new long[Fallback.values().length];
+    private Fallback lastFallback = Fallback.NO_PREVIOUS;
+    /** Rank of the reference point X (stored after the n points) and of the ray's far end. */
+    private int refRank;
+    private int[] queue = new int[256];
+    private int queueLen;
+    private int[] stuck = new int[64];
+    private int stuckLen;
+    // flip scratch: old slots, their vertices, outer neighbours and back indices; new vertices and slots
+    private final int[] rOld = new int[4], rOldV = new int[16], rExt = new int[16], rBack = new int[16];
+    private final int[] rNewV = new int[16], rNewSlot = new int[4];
+    private long relocated, stuckAttempts;
+    private int[] snapshot = new int[0];
+    /** Attempts of the flips before a stuck face makes the update rebuild. */
+    private static final int MAX_ATTEMPTS = 3;
+    private long flipBudget;
+    private double[] oldPts = new double[0];
+    private boolean[] held = new boolean[0];
+    private int[] heldList = new int[64];
+    private int heldLen;
+    // vertex removal scratch: star cells, link faces (3 vertices + outer cell) and back indices,
+    // link vertices, the hole's own tetrahedralisation and the map of its cells
+    private int[] starList = new int[64], linkFaces = new int[256], linkBack = new int[64], linkVerts = new int[64];
+    private int[] linkStamp = new int[0];
+    private int linkStampNow;
+    private double[] holeXyz = new double[0];
+    private int[] holePrio = new int[0];
+    private Delaunay hole;
+    private byte[] holeSeen = new byte[0];
+    private int[] holeCell = new int[64], holeList = new int[64], holeSlot = new int[0];
+
+    /** Figures of the updates so far. */
+    public UpdateStats updateStats() {
+        return new UpdateStats(updates, repairedUpdates, fallbackUpdates, fallbackBy.clone(), lastFallback,
+                flips23, flips32, flips44, relocated, stuckAttempts);
+    }
+
+    /** {@link #update(double[], int, double, Progress)} with the default merge distance and no progress. */
+    public void update(double[] xyz, int n) {
+        update(xyz, n, -1, null);
+    }
+
+    /**
+     * The tetrahedralisation of the first {@code n} points of {@code xyz} after they moved: the
+     * same result as {@link #build} (the same tetrahedra, hull faces and merges; only the order of
+     * tetrahedra and hull faces may differ), obtained by repairing the previous tetrahedralisation
+     * when it can be, rebuilt otherwise. Point i must be the same particle as in the previous call.
+     *
+     * <p><b>Repair</b> (de Castro, Tournois, Alliez and Devillers, "Filtering relocations on a
+     * Delaunay triangulation", 2009, the rebuild-or-flip decision; Lawson flips in 3D after
+     * Shewchuk's notes): the vertices keep their tetrahedra at the new positions; every finite
+     * tetrahedron must still be positively oriented (exact orient3d) and every hull face must see a
+     * reference point X inside the hull on its inner side. Then faces that are not locally Delaunay
+     * — tested with the same perturbed insphere and hull rule as {@link #build} — are removed by 2-3,
+     * 3-2 and 4-4 flips (the 4-4 flip, with the infinite vertex, is the hull's 2-2 flip), each
+     * done only when every new tetrahedron is positively oriented, the infinite vertex treated as a
+     * point seen from X. The result is certified: all tetrahedra positive, every face locally
+     * Delaunay, the hull crossed exactly once by a ray from X (so the tetrahedra tile the hull once,
+     * and with local Delaunayhood it is the unique perturbed Delaunay tetrahedralisation), and no
+     * edge within the merge distance. Any failure rebuilds ({@link #updateStats()} counts why).
+     *
+     * <p><b>Cost.</b> O(T) filtered predicates (one orient3d per tetrahedron, one insphere per face)
+     * plus O(1) per flip; small moves need few flips. No allocation once the buffers have grown.
+     *
+     * @param mergeDistance as for {@link #build}; a different value from the last build's rebuilds
+     * @param progress      may be null; called with (done, total) every 65,536 tetrahedra checked
+     *                      and by a rebuild as in {@link #build}; false cancels (the result is then empty)
+     * @throws IllegalArgumentException  for non-finite coordinates (the previous result stays)
+     * @throws CancellationException     when the progress callback asks to stop
+     */
+    public void update(double[] xyz, int n, double mergeDistance, Progress progress) {
+        updates++;
+        Fallback why = repair(xyz, n, mergeDistance, progress);
+        lastFallback = why;
+        if (why == Fallback.NONE) {
+            repairedUpdates++;
+            return;
+        }
+        fallbackUpdates++;
+        fallbackBy[why.ordinal()]++;
+        build(xyz, n, mergeDistance, progress);
+    }
+
+    private Fallback repair(double[] xyz, int n, double mergeDistance, Progress progress) {
+        long t0 = System.nanoTime();
+        long exact0 = Predicates.exactCalls();
+        checkInput(xyz, n);
+        if (!updatable || n != this.n || Double.compare(mergeDistance, mergeRequest) != 0) {
+            return mergedCount > 0 && n == this.n ? Fallback.MERGED : Fallback.NO_PREVIOUS;
+        }
+        double diagonal = bounds(xyz, n); // throws before anything changed
+        if (!(diagonal > 0)) return Fallback.INVERTED;
+        updatable = false; // until repaired
+        input = xyz;
+        walkSteps = conflictTests = fallbackScans = 0;
+        double md = mergeDistance < 0 ? Tolerances.forScale(diagonal).weld() : mergeDistance;
+        mergeDistance2 = md * md;
+        // the previous positions stay in oldPts; pts gets the new ones (rank order)
+        if (oldPts.length < pts.length) oldPts = new double[pts.length];
+        double[] swap = oldPts; oldPts = pts; pts = swap;
+        for (int r = 0; r < n; r++) {
+            int i = orig[r];
+            pts[3 * r] = xyz[3 * i];
+            pts[3 * r + 1] = xyz[3 * i + 1];
+            pts[3 * r + 2] = xyz[3 * i + 2];
+        }
+        freeTop = 0; // compact() used free[] as scratch: collect the dead slots again
+        for (int t = 0; t < slots; t++) if (m[8 * t] == DEAD) free[freeTop++] = t;
+        // 1. hold back (at their previous positions) the vertices of cells the move inverts, until
+        //    every cell is positive and every hull face sees X inside; all held back is the
+        //    previous, valid tetrahedralisation
+        if (held.length < n) held = new boolean[n];
+        Arrays.fill(held, 0, n, false);
+        heldLen = 0;
+        int maxHeld = Math.max(64, n / 8);
+        // the mesh as moved, to start again from when the flips get stuck (then with the stuck
+        // faces' vertices held back too: Lawson flips in 3D can get stuck, the previous mesh cannot)
+        if (snapshot.length < 8 * slots) snapshot = new int[m.length];
+        System.arraycopy(m, 0, snapshot, 0, 8 * slots);
+        int snapSlots = slots;
+        for (int attempt = 0; ; attempt++) {
+        for (int round = 0; ; round++) {
+            if (round > 64 || heldLen > maxHeld) return Fallback.INVERTED;
+            boolean more = false;
+            for (int t = 0; t < slots; t++) {
+                int o = 8 * t;
+                int a = m[o];
+                if (a == DEAD || isGhost(t)) continue;
+                if (Predicates.orient(pts, a, m[o + 1], m[o + 2], m[o + 3]) <= 0) {
+                    for (int i = 0; i < 4; i++) more |= holdBack(m[o + i]);
+                }
+            }
+            if (more) continue;
+            if (!chooseReference(n)) return Fallback.HULL;
+            for (int t = 0; t < slots; t++) {
+                int o = 8 * t;
+                if (m[o] == DEAD || !isGhost(t)) continue;
+                if (sign(m[o], m[o + 1], m[o + 2], m[o + 3]) <= 0) {
+                    boolean any = false;
+                    for (int i = 0; i < 4; i++) if (m[o + i] != INFINITE) any |= holdBack(m[o + i]);
+                    if (!any) return Fallback.HULL;
+                    more = true;
+                }
+            }
+            if (!more) break;
+        }
+        // 2. Lawson flips from a queue of faces that are not locally Delaunay
+        queueLen = 0;
+        stuckLen = 0;
+        for (int t = 0; t < slots; t++) {
+            if (m[8 * t] == DEAD) continue;
+            for (int j = 0; j < 4; j++) {
+                if (m[4 + 8 * t + j] > t && nonDelaunay(t, j)) push(4 * t + j);
+            }
+            if (progress != null && (t & (PROGRESS_EVERY - 1)) == PROGRESS_EVERY - 1 && !progress.update(t, slots)) {
+                tetCount = hullCount = 0;
+                throw new CancellationException("update cancelled after " + t + " of " + slots + " tetrahedra");
+            }
+        }
+        flipBudget = 64L + 8L * slots;
+        if (!flipQueue()) return Fallback.FLIP_LIMIT;
+        boolean more = false;
+        for (int k = 0; k < stuckLen; k++) {
+            int t = stuck[k] >> 2, j = stuck[k] & 3;
+            if (m[8 * t] == DEAD || !nonDelaunay(t, j)) continue;
+            if (attempt == MAX_ATTEMPTS - 1) return Fallback.STUCK;
+            int u = m[4 + 8 * t + j];
+            for (int i = 0; i < 4; i++) {
+                if (m[8 * t + i] != INFINITE) more |= holdBack(m[8 * t + i]);
+                if (m[8 * u + i] != INFINITE) more |= holdBack(m[8 * u + i]);
+            }
+        }
+        if (stuckLen == 0 || !more) break;
+        stuckAttempts++;
+        System.arraycopy(snapshot, 0, m, 0, 8 * snapSlots);
+        slots = snapSlots;
+        freeTop = 0;
+        for (int t = 0; t < slots; t++) if (m[8 * t] == DEAD) free[freeTop++] = t;
+        last = 0;
+        }
+        // 3. relocate the held-back vertices: remove each from the Delaunay tetrahedralisation and
+        //    insert it at its new position (the faces of all new cells are queued and tested)
+        for (int k = 0; k < heldLen; k++) {
+            int v = heldList[k];
+            for (int i = 0; i < stuckLen; i++) {
+                int t = stuck[i] >> 2, j = stuck[i] & 3;
+                if (m[8 * t] != DEAD && nonDelaunay(t, j)) return Fallback.STUCK; // removal needs a Delaunay mesh
+            }
+            stuckLen = 0;
+            if (!remove(v)) return Fallback.RELOCATION;
+            pts[3 * v] = xyz[3 * orig[v]];
+            pts[3 * v + 1] = xyz[3 * orig[v] + 1];
+            pts[3 * v + 2] = xyz[3 * orig[v] + 2];
+            insert(v);
+            if (mergedCount > 0) return Fallback.NEAR_DUPLICATE;
+            for (int b = 0; b < bLen; b++) for (int j = 0; j < 4; j++) push(4 * bNew[b] + j);
+            if (!flipQueue()) return Fallback.FLIP_LIMIT;
+        }
+        relocated += heldLen;
+        // faces left unflipped must have become locally Delaunay by later flips (or be gone)
+        for (int k = 0; k < stuckLen; k++) {
+            int t = stuck[k] >> 2, j = stuck[k] & 3;
+            if (m[8 * t] != DEAD && nonDelaunay(t, j)) return Fallback.STUCK;
+        }
+        // 4. as a build would merge nothing: no edge within the merge distance (nearest neighbours are edges)
+        for (int t = 0; t < slots; t++) {
+            int o = 8 * t;
+            if (m[o] == DEAD || isGhost(t)) continue;
+            int a = m[o], b = m[o + 1], c = m[o + 2], d = m[o + 3];
+            if (dist2(a, b) <= mergeDistance2 || dist2(a, c) <= mergeDistance2 || dist2(a, d) <= mergeDistance2
+                    || dist2(b, c) <= mergeDistance2 || dist2(b, d) <= mergeDistance2 || dist2(c, d) <= mergeDistance2) {
+                return Fallback.NEAR_DUPLICATE;
+            }
+        }
+        // 5. embedding certificate: every cell positive (finite ones by construction; hull cells
+        //    checked here) and one hull crossing on a ray from X: the hull is then a radial graph
+        //    around X and the tetrahedra cover its inside exactly once
+        if (!crossedOnce(n, diagonal)) return Fallback.FOLDED;
+        compact();
+        updatable = true;
+        exactCalls = Predicates.exactCalls() - exact0;
+        buildSeconds = (System.nanoTime() - t0) * 1e-9;
+        return Fallback.NONE;
+    }
+
+    /** Holds rank v back at its previous position; true if it was not held yet. */
+    private boolean holdBack(int v) {
+        if (held[v]) return false;
+        held[v] = true;
+        if (heldLen == heldList.length) heldList = Arrays.copyOf(heldList, 2 * heldLen);
+        heldList[heldLen++] = v;
+        pts[3 * v] = oldPts[3 * v];
+        pts[3 * v + 1] = oldPts[3 * v + 1];
+        pts[3 * v + 2] = oldPts[3 * v + 2];
+        return true;
+    }
+
+    /** Flips until the queue is empty; unflippable faces go to the stuck list. False when over budget. */
+    private boolean flipQueue() {
+        while (queueLen > 0) {
+            int f = queue[--queueLen];
+            int t = f >> 2, j = f & 3;
+            if (m[8 * t] == DEAD || !nonDelaunay(t, j)) continue;
+            if (--flipBudget < 0) return false;
+            if (!flip(t, j)) {
+                if (stuckLen == stuck.length) stuck = Arrays.copyOf(stuck, 2 * stuckLen);
+                stuck[stuckLen++] = f;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Removes vertex v from the (Delaunay) mesh: its star becomes the part inside the hole of the
+     * Delaunay tetrahedralisation of its link's vertices (with the same perturbation priorities),
+     * which is the Delaunay tetrahedralisation of the remaining points there. False when the hole
+     * cannot be filled (degenerate link, or a link face missing from the hole's tetrahedralisation).
+     */
+    private boolean remove(int v) {
+        int t = locate(v);
+        if (posOrMinus(t, v) < 0) return false;
+        // the star: cells around v, by faces through v
+        int sl = 0, ll = 0, lv = 0;
+        if (linkStamp.length < n) { linkStamp = new int[n]; linkStampNow = 0; }
+        if (++linkStampNow == Integer.MAX_VALUE) { Arrays.fill(linkStamp, 0); linkStampNow = 1; }
+        int sp = 0;
+        mark[t] = IN;
+        stack[sp++] = t;
+        while (sp > 0) {
+            int c = stack[--sp];
+            if (sl == starList.length) starList = Arrays.copyOf(starList, 2 * sl);
+            starList[sl++] = c;
+            int oc = 8 * c;
+            for (int j = 0; j < 4; j++) {
+                int w = m[oc + j];
+                if (w == v) {
+                    // the link face opposite v: its outward vertices, outer cell and back index
+                    if (4 * ll + 4 > linkFaces.length) linkFaces = Arrays.copyOf(linkFaces, 2 * linkFaces.length);
+                    int[] fv = FACE[j];
+                    int out = m[4 + oc + j];
+                    linkFaces[4 * ll] = m[oc + fv[0]];
+                    linkFaces[4 * ll + 1] = m[oc + fv[1]];
+                    linkFaces[4 * ll + 2] = m[oc + fv[2]];
+                    linkFaces[4 * ll + 3] = out;
+                    if (ll == linkBack.length) linkBack = Arrays.copyOf(linkBack, 2 * ll);
+                    linkBack[ll++] = slotOf(m, 4 + 8 * out, c);
+                    continue;
+                }
+                if (w != INFINITE && linkStamp[w] != linkStampNow) {
+                    linkStamp[w] = linkStampNow;
+                    if (lv == linkVerts.length) linkVerts = Arrays.copyOf(linkVerts, 2 * lv);
+                    linkVerts[lv++] = w;
+                }
+                int u = m[4 + oc + j];
+                if (mark[u] != IN) {
+                    mark[u] = IN;
+                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
+                    stack[sp++] = u;
+                }
+            }
+        }
+        for (int k = 0; k < sl; k++) mark[starList[k]] = 0;
+        // the hole's Delaunay tetrahedralisation, perturbed with the same priorities (input indices)
+        if (holeXyz.length < 3 * lv) { holeXyz = new double[3 * lv + 48]; holePrio = new int[lv + 16]; }
+        for (int k = 0; k < lv; k++) {
+            int w = linkVerts[k];
+            holeXyz[3 * k] = pts[3 * w]; holeXyz[3 * k + 1] = pts[3 * w + 1]; holeXyz[3 * k + 2] = pts[3 * w + 2];
+            holePrio[k] = prio[w];
+        }
+        Delaunay h = hole == null ? (hole = new Delaunay()) : hole;
+        h.priority = holePrio;
+        h.owner = linkVerts;
+        try {
+            h.build(holeXyz, lv, 0, null);
+        } catch (DegeneratePointSetException e) {
+            return false;
+        }
+        if (h.mergedCount > 0) return false;
+        // hole cells: those behind each link face (same outward orientation), then a flood fill
+        // that does not cross link faces
+        if (h.mark.length > holeSeen.length) holeSeen = new byte[h.mark.length];
+        Arrays.fill(holeSeen, 0, h.slots, (byte) 0);
+        int hl = 0;
+        if (holeCell.length < ll) holeCell = new int[2 * ll];
+        for (int f = 0; f < ll; f++) {
+            int a = linkFaces[4 * f], b = linkFaces[4 * f + 1], c = linkFaces[4 * f + 2];
+            int found = -1;
+            for (int g = 0; g < h.slots && found < 0; g++) {
+                int og = 8 * g;
+                if (h.m[og] == DEAD) continue;
+                for (int q = 0; q < 4; q++) {
+                    int[] fv = FACE[q];
+                    int x = h.rankToMain(h.m[og + fv[0]]), y = h.rankToMain(h.m[og + fv[1]]), z = h.rankToMain(h.m[og + fv[2]]);
+                    if ((x == a && y == b && z == c) || (x == b && y == c && z == a) || (x == c && y == a && z == b)) {
+                        found = 4 * g + q;
+                        break;
+                    }
+                }
+            }
+            if (found < 0) return false;
+            int g = found >> 2;
+            holeSeen[g] |= (byte) (1 << (found & 3));
+            holeCell[f] = found;
+        }
+        // flood fill: 0x10 marks a hole cell
+        sp = 0;
+        for (int f = 0; f < ll; f++) {
+            int g = holeCell[f] >> 2;
+            if ((holeSeen[g] & 0x10) == 0) {
+                holeSeen[g] |= 0x10;
+                if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
+                stack[sp++] = g;
+            }
+        }
+        while (sp > 0) {
+            int g = stack[--sp];
+            if (hl == holeList.length) holeList = Arrays.copyOf(holeList, 2 * hl);
+            holeList[hl++] = g;
+            for (int q = 0; q < 4; q++) {
+                if ((holeSeen[g] & (1 << q)) != 0) continue;
+                int u = h.m[4 + 8 * g + q];
+                if ((holeSeen[u] & 0x10) == 0) {
+                    holeSeen[u] |= 0x10;
+                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
+                    stack[sp++] = u;
+                }
+            }
+        }
+        // replace the star by the hole cells
+        for (int k = 0; k < sl; k++) {
+            m[8 * starList[k]] = DEAD;
+            free[freeTop++] = starList[k];
+        }
+        if (holeSlot.length < h.slots) holeSlot = new int[h.slots + 64];
+        for (int k = 0; k < hl; k++) {
+            int g = holeList[k];
+            int s = newSlot();
+            holeSlot[g] = s;
+            mark[s] = 0;
+            for (int i = 0; i < 4; i++) m[8 * s + i] = h.rankToMain(h.m[8 * g + i]);
+        }
+        for (int k = 0; k < hl; k++) {
+            int g = holeList[k], s = holeSlot[g];
+            for (int q = 0; q < 4; q++) {
+                if ((holeSeen[g] & (1 << q)) == 0) m[4 + 8 * s + q] = holeSlot[h.m[4 + 8 * g + q]];
+                push(4 * s + q);
+            }
+        }
+        for (int f = 0; f < ll; f++) {
+            int g = holeCell[f] >> 2, q = holeCell[f] & 3, s = holeSlot[g];
+            int out = linkFaces[4 * f + 3];
+            m[4 + 8 * s + q] = out;
+            m[4 + 8 * out + linkBack[f]] = s;
+        }
+        last = holeSlot[holeList[0]];
+        return true;
+    }
+
+    /** The main mesh's rank of this (hole) instance's vertex rank r; INFINITE stays. */
+    private int rankToMain(int r) {
+        return r == INFINITE ? INFINITE : owner[orig[r]];
+    }
+
+    /** Position of v in cell t, or −1. */
+    private int posOrMinus(int t, int v) {
+        int o = 8 * t;
+        return m[o] == v ? 0 : m[o + 1] == v ? 1 : m[o + 2] == v ? 2 : m[o + 3] == v ? 3 : -1;
+    }
+
+    private void push(int f) {
+        if (queueLen == queue.length) queue = Arrays.copyOf(queue, 2 * queueLen);
+        queue[queueLen++] = f;
+    }
+
+    /**
+     * Puts X at rank n: the centroid of the tetrahedron containing the points' mean, checked to be
+     * strictly inside it (exact). False when that fails (a degenerate reference: rebuild).
+     */
+    private boolean chooseReference(int n) {
+        refRank = n;
+        double sx = 0, sy = 0, sz = 0;
+        for (int r = 0; r < n; r++) { sx += pts[3 * r]; sy += pts[3 * r + 1]; sz += pts[3 * r + 2]; }
+        int x3 = 3 * n;
+        pts[x3] = sx / n; pts[x3 + 1] = sy / n; pts[x3 + 2] = sz / n;
+        int t = locate(n);
+        int ip = infinitePosition(t);
+        if (ip >= 0) t = m[4 + 8 * t + ip];
+        int o = 8 * t;
+        int a = 3 * m[o], b = 3 * m[o + 1], c = 3 * m[o + 2], d = 3 * m[o + 3];
+        pts[x3] = (pts[a] + pts[b] + pts[c] + pts[d]) * 0.25;
+        pts[x3 + 1] = (pts[a + 1] + pts[b + 1] + pts[c + 1] + pts[d + 1]) * 0.25;
+        pts[x3 + 2] = (pts[a + 2] + pts[b + 2] + pts[c + 2] + pts[d + 2]) * 0.25;
+        int va = m[o], vb = m[o + 1], vc = m[o + 2], vd = m[o + 3];
+        return Predicates.orient(pts, n, vb, vc, vd) > 0 && Predicates.orient(pts, va, n, vc, vd) > 0
+                && Predicates.orient(pts, va, vb, n, vd) > 0 && Predicates.orient(pts, va, vb, vc, n) > 0;
+    }
+
+    /**
+     * Orientation sign of the tetrahedron (a, b, c, d) as a cell of the triangulated 3-sphere:
+     * orient3d for a finite one; for one with the infinite vertex, positive when X lies strictly on
+     * the inner side of its hull face (orient3d with X in place of the infinite vertex negative).
+     */
+    private int sign(int a, int b, int c, int d) {
+        double s;
+        if (a == INFINITE) s = -Predicates.orient(pts, refRank, b, c, d);
+        else if (b == INFINITE) s = -Predicates.orient(pts, a, refRank, c, d);
+        else if (c == INFINITE) s = -Predicates.orient(pts, a, b, refRank, d);
+        else if (d == INFINITE) s = -Predicates.orient(pts, a, b, c, refRank);
+        else s = Predicates.orient(pts, a, b, c, d);
+        return s > 0 ? 1 : s < 0 ? -1 : 0;
+    }
+
+    /** Sign of tetrahedron t with its vertex at position p replaced by w. */
+    private int signReplaced(int t, int p, int w) {
+        int o = 8 * t;
+        return sign(p == 0 ? w : m[o], p == 1 ? w : m[o + 1], p == 2 ? w : m[o + 2], p == 3 ? w : m[o + 3]);
+    }
+
+    /** Whether face j of t is not locally Delaunay: the far vertex of its neighbour conflicts with t. */
+    private boolean nonDelaunay(int t, int j) {
+        int u = m[4 + 8 * t + j];
+        int e = m[8 * u + slotOf(m, 4 + 8 * u, t)];
+        return e != INFINITE && conflict(t, e);
+    }
+
+    /** Position of vertex v in tetrahedron t (it must be there). */
+    private int posOf(int t, int v) {
+        return slotOf(m, 8 * t, v);
+    }
+
+    /**
+     * Tries to flip face j of t away: 2-3 when the segment between the two apexes crosses the face,
+     * 3-2 when it passes beyond an edge of degree 3, 4-4 when it meets an edge of degree 4 (four
+     * coplanar vertices); each only when all new tetrahedra are positive. False when none applies.
+     */
+    private boolean flip(int t, int j) {
+        int o = 8 * t;
+        int u = m[4 + o + j];
+        int e = m[8 * u + slotOf(m, 4 + 8 * u, t)];
+        int neg = -1, zero = -1, nNeg = 0, nZero = 0;
+        for (int p = 0; p < 4; p++) {
+            if (p == j) continue;
+            int s = signReplaced(t, p, e);
+            if (s < 0) { nNeg++; neg = p; } else if (s == 0) { nZero++; zero = p; }
+        }
+        if (nNeg == 0 && nZero == 0) {
+            // 2-3: the three new cells are t with one face vertex replaced by e
+            for (int p = 0; p < 4; p++) {
+                if (p == j) continue;
+                int x = m[o + p];
+                if (m[4 + o + p] == m[4 + 8 * u + posOf(u, x)]) return false; // an edge of degree 3: not a 2-3
+            }
+            rOld[0] = t; rOld[1] = u;
+            int k = 0;
+            for (int p = 0; p < 4; p++) {
+                if (p == j) continue;
+                replaced(t, p, e, k++);
+            }
+            retriangulate(2, 3);
+            flips23++;
+            return true;
+        }
+        int p = nNeg == 1 && nZero == 0 ? neg : nNeg == 0 && nZero == 1 ? zero : -1;
+        if (p < 0) return false;
+        int x = m[o + p];
+        // the edge (a, b): the face's vertices other than x
+        int pa = -1, pb = -1;
+        for (int q = 0; q < 4; q++) if (q != j && q != p) { if (pa < 0) pa = q; else pb = q; }
+        int t4 = m[4 + o + p];                 // across the face (a, b, d) of t
+        int t3 = m[4 + 8 * u + posOf(u, x)];   // across the face (a, b, e) of u
+        if (nNeg == 1) {
+            if (t3 != t4) return false;        // the edge has degree > 3
+            replaced(t, pa, e, 0);
+            replaced(t, pb, e, 1);
+            if (sign(rNewV[0], rNewV[1], rNewV[2], rNewV[3]) <= 0 || sign(rNewV[4], rNewV[5], rNewV[6], rNewV[7]) <= 0) return false;
+            rOld[0] = t; rOld[1] = u; rOld[2] = t3;
+            retriangulate(3, 2);
+            flips32++;
+            return true;
+        }
+        // 4-4: (a, b, d, e) coplanar; the edge must have degree 4 with the ring d, f, e around it
+        if (t3 == t4) return false;
+        int f = m[8 * t4 + slotOf(m, 4 + 8 * t4, t)];
+        int f3 = m[8 * t3 + slotOf(m, 4 + 8 * t3, u)];
+        if (f != f3) return false;
+        int d = m[o + j];
+        if (m[4 + 8 * t4 + posOf(t4, d)] != t3) return false;
+        replaced(t, pa, e, 0);
+        replaced(t, pb, e, 1);
+        int va = m[o + pa], vb = m[o + pb];
+        replaced(t4, posOf(t4, va), e, 2);
+        replaced(t4, posOf(t4, vb), e, 3);
+        for (int k = 0; k < 4; k++) {
+            if (sign(rNewV[4 * k], rNewV[4 * k + 1], rNewV[4 * k + 2], rNewV[4 * k + 3]) <= 0) return false;
+        }
+        rOld[0] = t; rOld[1] = u; rOld[2] = t3; rOld[3] = t4;
+        retriangulate(4, 4);
+        flips44++;
+        return true;
+    }
+
+    /** New cell k: the vertices of t with position p replaced by w. */
+    private void replaced(int t, int p, int w, int k) {
+        int o = 8 * t;
+        for (int i = 0; i < 4; i++) rNewV[4 * k + i] = i == p ? w : m[o + i];
+    }
+
+    /**
+     * Replaces the cells rOld[0..kOld) by the cells rNewV[0..kNew) (same region, same outer
+     * faces): reuses the old slots, links the new cells to each other and to the outer neighbours,
+     * and queues the new cells' outer faces for the Delaunay test.
+     */
+    private void retriangulate(int kOld, int kNew) {
+        for (int a = 0; a < kOld; a++) {
+            int s = rOld[a], os = 8 * s;
+            for (int i = 0; i < 4; i++) {
+                rOldV[4 * a + i] = m[os + i];
+                int nb = m[4 + os + i];
+                boolean inner = false;
+                for (int b = 0; b < kOld; b++) inner |= rOld[b] == nb;
+                rExt[4 * a + i] = inner ? -1 : nb;
+                rBack[4 * a + i] = inner ? -1 : slotOf(m, 4 + 8 * nb, s);
+            }
+        }
+        for (int b = 0; b < kNew; b++) rNewSlot[b] = b < kOld ? rOld[b] : newSlot();
+        for (int a = kNew; a < kOld; a++) {
+            m[8 * rOld[a]] = DEAD;
+            free[freeTop++] = rOld[a];
+        }
+        for (int b = 0; b < kNew; b++) {
+            int ob = 8 * rNewSlot[b];
+            for (int i = 0; i < 4; i++) {
+                m[ob + i] = rNewV[4 * b + i];
+                m[4 + ob + i] = -1;
+            }
+            mark[rNewSlot[b]] = 0;
+        }
+        for (int b = 0; b < kNew; b++) {
+            int sb = rNewSlot[b], ob = 8 * sb;
+            for (int p = 0; p < 4; p++) {
+                if (m[4 + ob + p] >= 0) continue;
+                boolean linked = false;
+                for (int c = b + 1; c < kNew && !linked; c++) {
+                    for (int q = 0; q < 4; q++) {
+                        if (sameFace(rNewV, 4 * b, p, rNewV, 4 * c, q)) {
+                            m[4 + ob + p] = rNewSlot[c];
+                            m[4 + 8 * rNewSlot[c] + q] = sb;
+                            push(4 * sb + p); // locally Delaunay in theory; tested, as the certificate needs every face
+                            linked = true;
+                            break;
+                        }
+                    }
+                }
+                for (int a = 0; a < kOld && !linked; a++) {
+                    for (int i = 0; i < 4; i++) {
+                        int out = rExt[4 * a + i];
+                        if (out >= 0 && sameFace(rNewV, 4 * b, p, rOldV, 4 * a, i)) {
+                            m[4 + ob + p] = out;
+                            m[4 + 8 * out + rBack[4 * a + i]] = sb;
+                            push(4 * sb + p);
+                            linked = true;
+                            break;
+                        }
+                    }
+                }
+                if (!linked) throw new IllegalStateException("flip: a face of a new tetrahedron has no neighbour");
+            }
+        }
+    }
+
+    /** Whether face p of the cell at x[ox..ox+4) and face q of the cell at y[oy..oy+4) have the same vertices. */
+    private static boolean sameFace(int[] x, int ox, int p, int[] y, int oy, int q) {
+        for (int i = 0; i < 4; i++) {
+            if (i == p) continue;
+            int v = x[ox + i];
+            boolean found = false;
+            for (int k = 0; k < 4; k++) if (k != q && y[oy + k] == v) { found = true; break; }
+            if (!found) return false;
+        }
+        return true;
+    }
+
+    /**
+     * Whether a ray from X crosses the hull exactly once (exact predicates; up to three fixed
+     * directions are tried when one grazes an edge or vertex).
+     */
+    private boolean crossedOnce(int n, double diagonal) {
+        double[] dirs = {0.5773502691896258, 0.6123724356957945, 0.5400617248673217,
+                -0.6810052246069774, 0.2867927994302826, 0.6737397351596305,
+                0.1419563476584467, -0.8703882797784892, 0.4714045207910317};
+        int x3 = 3 * n, y = n + 1, y3 = 3 * y;
+        double len = 2 * diagonal + 1;
+        for (int k = 0; k < 3; k++) {
+            pts[y3] = pts[x3] + len * dirs[3 * k];
+            pts[y3 + 1] = pts[x3 + 1] + len * dirs[3 * k + 1];
+            pts[y3 + 2] = pts[x3 + 2] + len * dirs[3 * k + 2];
+            int count = 0;
+            boolean grazed = false;
+            for (int g = 0; g < slots && !grazed; g++) {
+                int o = 8 * g;
+                if (m[o] == DEAD) continue;
+                int ip = infinitePosition(g);
+                if (ip < 0) continue;
+                // Y strictly beyond the hull face (X is strictly inside: checked on every ghost)
+                double sy = Predicates.orient(pts, ip == 0 ? y : m[o], ip == 1 ? y : m[o + 1], ip == 2 ? y : m[o + 2], ip == 3 ? y : m[o + 3]);
+                if (sy < 0) continue;
+                if (sy == 0) { grazed = true; break; }
+                int[] fv = FACE[ip];
+                int p = m[o + fv[0]], q = m[o + fv[1]], r = m[o + fv[2]];
+                double s1 = Predicates.orient(pts, n, y, p, q), s2 = Predicates.orient(pts, n, y, q, r), s3 = Predicates.orient(pts, n, y, r, p);
+                boolean pos = s1 >= 0 && s2 >= 0 && s3 >= 0, negv = s1 <= 0 && s2 <= 0 && s3 <= 0;
+                if (!pos && !negv) continue;
+                if (s1 == 0 || s2 == 0 || s3 == 0) { grazed = true; break; }
+                count++;
+            }
+            if (!grazed) return count == 1;
+        }
+        return false;
+    }
+
     // ------------------------------------------------------------------ ordering
 
     private void ensurePointCapacity(int n) {
         if (orig.length < n) {
-            pts = new double[3 * n];
+            pts = new double[3 * n + 6]; // two more: the update's reference point and ray end
             orig = new int[n];
             mergedInto = new int[n];
             keys = new long[n];
@@ -645,7 +1397,7 @@ public final class Delaunay {
         int o = 8 * t;
         int a = m[o], b = m[o + 1], c = m[o + 2], d = m[o + 3];
         if (a != INFINITE && b != INFINITE && c != INFINITE && d != INFINITE) {
-            return Predicates.inspherePerturbed(pts, a, b, c, d, v, orig) > 0;
+            return Predicates.inspherePerturbed(pts, a, b, c, d, v, prio) > 0;
         }
         int i = a == INFINITE ? 0 : b == INFINITE ? 1 : c == INFINITE ? 2 : 3;
         double s = switch (i) {
@@ -658,7 +1410,7 @@ public final class Delaunay {
         if (s < 0) return false;
         int f = m[4 + o + i];
         int of = 8 * f;
-        return Predicates.inspherePerturbed(pts, m[of], m[of + 1], m[of + 2], m[of + 3], v, orig) > 0;
+        return Predicates.inspherePerturbed(pts, m[of], m[of + 1], m[of + 2], m[of + 3], v, prio) > 0;
     }
 
     /**
