@@ -347,6 +347,8 @@ public final class Delaunay {
     private final int[] rOld = new int[4], rOldV = new int[16], rExt = new int[16], rBack = new int[16];
     private final int[] rNewV = new int[16], rNewSlot = new int[4];
     private long relocated, stuckAttempts;
+    private int[] check = new int[256];
+    private int checkLen;
     private int[] snapshot = new int[0];
     /** Attempts of the flips before a stuck face makes the update rebuild. */
     private static final int MAX_ATTEMPTS = 3;
@@ -365,6 +367,8 @@ public final class Delaunay {
     private Delaunay hole;
     private byte[] holeSeen = new byte[0];
     private int[] holeCell = new int[64], holeList = new int[64], holeSlot = new int[0];
+    private int[] fTri = new int[0], fVal = new int[0], fStamp = new int[0];
+    private int fStampNow;
 
     /** Figures of the updates so far. */
     public UpdateStats updateStats() {
@@ -456,25 +460,31 @@ public final class Delaunay {
         System.arraycopy(m, 0, snapshot, 0, 8 * slots);
         int snapSlots = slots;
         for (int attempt = 0; ; attempt++) {
+        // cells to check: all at first, then the stars of newly held vertices
+        checkLen = 0;
+        for (int t = 0; t < slots; t++) if (m[8 * t] != DEAD && !isGhost(t)) pushCheck(t);
         for (int round = 0; ; round++) {
-            if (round > 64 || heldLen > maxHeld) return Fallback.INVERTED;
-            boolean more = false;
-            for (int t = 0; t < slots; t++) {
-                int o = 8 * t;
-                int a = m[o];
-                if (a == DEAD || isGhost(t)) continue;
-                if (Predicates.orient(pts, a, m[o + 1], m[o + 2], m[o + 3]) <= 0) {
-                    for (int i = 0; i < 4; i++) more |= holdBack(m[o + i]);
-                }
+            if (round > 64) return Fallback.HULL;
+            while (checkLen > 0) {
+                if (heldLen > maxHeld) return Fallback.INVERTED;
+                int t = check[--checkLen], o = 8 * t;
+                if (Predicates.orient(pts, m[o], m[o + 1], m[o + 2], m[o + 3]) > 0) continue;
+                int v = fastest(t);
+                if (v < 0) return Fallback.INVERTED; // cannot happen: all four at their valid old positions
+                holdBack(v);
+                pushStar(t, v);
             }
-            if (more) continue;
             if (!chooseReference(n)) return Fallback.HULL;
+            boolean more = false;
             for (int t = 0; t < slots; t++) {
                 int o = 8 * t;
                 if (m[o] == DEAD || !isGhost(t)) continue;
                 if (sign(m[o], m[o + 1], m[o + 2], m[o + 3]) <= 0) {
                     boolean any = false;
-                    for (int i = 0; i < 4; i++) if (m[o + i] != INFINITE) any |= holdBack(m[o + i]);
+                    for (int i = 0; i < 4; i++) {
+                        int w = m[o + i];
+                        if (w != INFINITE && holdBack(w)) { pushStar(t, w); any = true; }
+                    }
                     if (!any) return Fallback.HULL;
                     more = true;
                 }
@@ -558,6 +568,48 @@ public final class Delaunay {
         exactCalls = Predicates.exactCalls() - exact0;
         buildSeconds = (System.nanoTime() - t0) * 1e-9;
         return Fallback.NONE;
+    }
+
+    /** The vertex of cell t that moved most and is not held back yet, or −1. */
+    private int fastest(int t) {
+        int o = 8 * t, best = -1;
+        double bestD = -1;
+        for (int i = 0; i < 4; i++) {
+            int v = m[o + i];
+            if (held[v]) continue;
+            double dx = pts[3 * v] - oldPts[3 * v], dy = pts[3 * v + 1] - oldPts[3 * v + 1], dz = pts[3 * v + 2] - oldPts[3 * v + 2];
+            double d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 > bestD) { bestD = d2; best = v; }
+        }
+        return best;
+    }
+
+    private void pushCheck(int t) {
+        if (checkLen == check.length) check = Arrays.copyOf(check, 2 * checkLen);
+        check[checkLen++] = t;
+    }
+
+    /** Queues the finite cells of the star of v (t is one of them) for the orientation check. */
+    private void pushStar(int t, int v) {
+        int sp = 0, sl = 0;
+        mark[t] = IN;
+        stack[sp++] = t;
+        while (sp > 0) {
+            int c = stack[--sp];
+            if (sl == starList.length) starList = Arrays.copyOf(starList, 2 * sl);
+            starList[sl++] = c;
+            if (!isGhost(c)) pushCheck(c);
+            for (int j = 0; j < 4; j++) {
+                if (m[8 * c + j] == v) continue;
+                int u = m[4 + 8 * c + j];
+                if (mark[u] != IN) {
+                    mark[u] = IN;
+                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
+                    stack[sp++] = u;
+                }
+            }
+        }
+        for (int k = 0; k < sl; k++) mark[starList[k]] = 0;
     }
 
     /** Holds rank v back at its previous position; true if it was not held yet. */
@@ -659,21 +711,9 @@ public final class Delaunay {
         Arrays.fill(holeSeen, 0, h.slots, (byte) 0);
         int hl = 0;
         if (holeCell.length < ll) holeCell = new int[2 * ll];
+        faceTable(h);
         for (int f = 0; f < ll; f++) {
-            int a = linkFaces[4 * f], b = linkFaces[4 * f + 1], c = linkFaces[4 * f + 2];
-            int found = -1;
-            for (int g = 0; g < h.slots && found < 0; g++) {
-                int og = 8 * g;
-                if (h.m[og] == DEAD) continue;
-                for (int q = 0; q < 4; q++) {
-                    int[] fv = FACE[q];
-                    int x = h.rankToMain(h.m[og + fv[0]]), y = h.rankToMain(h.m[og + fv[1]]), z = h.rankToMain(h.m[og + fv[2]]);
-                    if ((x == a && y == b && z == c) || (x == b && y == c && z == a) || (x == c && y == a && z == b)) {
-                        found = 4 * g + q;
-                        break;
-                    }
-                }
-            }
+            int found = findFace(linkFaces[4 * f], linkFaces[4 * f + 1], linkFaces[4 * f + 2]);
             if (found < 0) return false;
             int g = found >> 2;
             holeSeen[g] |= (byte) (1 << (found & 3));
@@ -731,6 +771,53 @@ public final class Delaunay {
         }
         last = holeSlot[holeList[0]];
         return true;
+    }
+
+    /**
+     * Fills the oriented-face table with every face of the hole tetrahedralisation h: its three
+     * vertices (main ranks, outward order, rotated to start at the smallest) and 4·cell + face.
+     */
+    private void faceTable(Delaunay h) {
+        int need = 8 * h.slots;
+        if (fVal.length < need) {
+            int cap = Integer.highestOneBit(need - 1) << 1;
+            fTri = new int[3 * cap];
+            fVal = new int[cap];
+            fStamp = new int[cap];
+            fStampNow = 0;
+        }
+        if (++fStampNow == Integer.MAX_VALUE) { Arrays.fill(fStamp, 0); fStampNow = 1; }
+        int mask = fVal.length - 1;
+        for (int g = 0; g < h.slots; g++) {
+            int og = 8 * g;
+            if (h.m[og] == DEAD) continue;
+            for (int q = 0; q < 4; q++) {
+                int[] fv = FACE[q];
+                int x = h.rankToMain(h.m[og + fv[0]]), y = h.rankToMain(h.m[og + fv[1]]), z = h.rankToMain(h.m[og + fv[2]]);
+                if (y < x && y < z) { int t = x; x = y; y = z; z = t; } else if (z < x && z < y) { int t = z; z = y; y = x; x = t; }
+                int k = faceHash(x, y, z) & mask;
+                while (fStamp[k] == fStampNow) k = (k + 1) & mask;
+                fStamp[k] = fStampNow;
+                fTri[3 * k] = x; fTri[3 * k + 1] = y; fTri[3 * k + 2] = z;
+                fVal[k] = 4 * g + q;
+            }
+        }
+    }
+
+    /** The 4·cell + face of the oriented face (a, b, c) in the face table, or −1. */
+    private int findFace(int a, int b, int c) {
+        int x = a, y = b, z = c;
+        if (y < x && y < z) { x = b; y = c; z = a; } else if (z < x && z < y) { x = c; y = a; z = b; }
+        int mask = fVal.length - 1;
+        for (int k = faceHash(x, y, z) & mask; fStamp[k] == fStampNow; k = (k + 1) & mask) {
+            if (fTri[3 * k] == x && fTri[3 * k + 1] == y && fTri[3 * k + 2] == z) return fVal[k];
+        }
+        return -1;
+    }
+
+    private static int faceHash(int x, int y, int z) {
+        long k = (x * 0x9E3779B97F4A7C15L) ^ (y * 0xC2B2AE3D27D4EB4FL) ^ (z * 0x165667B19E3779F9L);
+        return (int) (k ^ (k >>> 29) ^ (k >>> 47));
     }
 
     /** The main mesh's rank of this (hole) instance's vertex rank r; INFINITE stays. */

@@ -15,7 +15,8 @@ import org.phaseframe.geom.Progress;
  * <li><b>Gas</b>: a Brownian force (a random vector of magnitude below 1 times the temperature) on
  * every free particle, a damped Verlet step P2 = P1 + (1 − damping)(P1 − P0) + a·dt², and the
  * recursive bounce off the boundary, which reflects the momentum and marks every face hit.</li>
- * <li><b>Liquid</b>: every step the Delaunay tetrahedralisation of all particles is rebuilt; each pair
+ * <li><b>Liquid</b>: every step the Delaunay tetrahedralisation of all particles is recomputed (repaired
+ * from the last one by {@link Delaunay#update}, the same result as a rebuild); each pair
  * within {@code influenceSteps} steps through its edges repels by the chosen force law of the
  * distance over the spacing ℓ, the part of a connection outside the volume lengthened by the
  * boundary force reduction; the force is scaled by the pair's mean relative force factor; a residual
@@ -306,7 +307,8 @@ public final class Simulation {
     // ---------------------------------------------------------------------------------- liquid
 
     /**
-     * Rebuilds the Delaunay tetrahedralisation and edge graph of the current positions, if they moved.
+     * Recomputes the Delaunay tetrahedralisation (repairing the last one, {@link Delaunay#update}) and
+     * the edge graph of the current positions, if they moved.
      * Returns false when the particles have none (fewer than four, or all coplanar).
      */
     public boolean updateTopology() {
@@ -316,7 +318,7 @@ public final class Simulation {
         topologyCurrent = true;
         frameCurrent = false;
         try {
-            dt.build(xyz, n);
+            dt.update(xyz, n);
             topo.build(dt);
             topologyValid = true;
         } catch (DegeneratePointSetException e) {

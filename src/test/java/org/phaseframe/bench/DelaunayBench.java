@@ -1,5 +1,6 @@
 package org.phaseframe.bench;
 
+import java.nio.file.Path;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -13,14 +14,24 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.TearDown;
+import org.phaseframe.boundary.Boundary;
 import org.phaseframe.delaunay.Delaunay;
 import org.phaseframe.delaunay.Topology;
 import org.phaseframe.geom.Predicates;
+import org.phaseframe.geom.Progress;
+import org.phaseframe.io.VolumeLoader;
+import org.phaseframe.sim.Emitter;
+import org.phaseframe.sim.GasParameters;
+import org.phaseframe.sim.Particles;
+import org.phaseframe.sim.Rng;
+import org.phaseframe.sim.Simulation;
 
 /**
  * Delaunay build throughput on uniform random points in the unit cube (single thread), and the
  * rebuild of a moving 5,000-point set reusing one {@link Delaunay}, and the {@link Topology} (edge graph
- * + CSR) built from a 5,000-point tetrahedralisation, as after every liquid step. Points/s = n / (ms/op) × 1000.
+ * + CSR) built from a 5,000-point tetrahedralisation, as after every liquid step; and, on recorded
+ * liquid motion, the repair of the last tetrahedralisation ({@code liquidUpdate}) against a rebuild
+ * ({@code liquidRebuild}). Points/s = n / (ms/op) × 1000.
  * Run: {@code bench/run DelaunayBench -f 1 -wi 2 -i 3}.
  */
 @BenchmarkMode(Mode.AverageTime)
@@ -114,5 +125,66 @@ public class DelaunayBench {
     public int topology5000(Graph s) {
         s.t.build(s.d);
         return s.t.edgeCount();
+    }
+
+    /**
+     * Recorded liquid motion on the bunny (the LiquidStepBench set-up: 2,000 gas steps, 50 liquid
+     * steps past the first spreading, then 40 recorded frames), replayed back and forth so that
+     * every call moves the points by one real liquid step: {@link Delaunay#update} against a full
+     * {@link Delaunay#build} of the same frames.
+     */
+    @State(Scope.Benchmark)
+    public static class Liquid {
+        @Param({"5000", "20000"})
+        public int particles;
+        static final int FRAMES = 40;
+        double[][] frames;
+        Delaunay updated, rebuilt;
+        int frame, direction = 1;
+
+        @Setup(Level.Trial)
+        public void setUp() throws Exception {
+            VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
+            Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
+            Rng rng = new Rng(1);
+            Particles p = new Particles(particles);
+            Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(particles, p, b, rng);
+            Simulation sim = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
+            sim.run(2000, Progress.NONE);
+            sim.setState(org.phaseframe.sim.State.LIQUID);
+            sim.run(50, Progress.NONE);
+            frames = new double[FRAMES][];
+            for (int f = 0; f < FRAMES; f++) {
+                sim.step();
+                frames[f] = p.copyPositions(null);
+            }
+            updated = new Delaunay();
+            updated.build(frames[0], particles);
+            rebuilt = new Delaunay();
+            rebuilt.build(frames[0], particles);
+        }
+
+        int next() {
+            if (frame + direction < 0 || frame + direction >= FRAMES) direction = -direction;
+            frame += direction;
+            return frame;
+        }
+
+        @TearDown(Level.Trial)
+        public void report() {
+            System.out.printf("%n[DelaunayBench.Liquid n=%d] %s%n", particles, updated.updateStats());
+        }
+    }
+
+    @Benchmark
+    public int liquidUpdate(Liquid s) {
+        s.updated.update(s.frames[s.next()], s.particles);
+        return s.updated.tetrahedronCount();
+    }
+
+    @Benchmark
+    public int liquidRebuild(Liquid s) {
+        s.rebuilt.build(s.frames[s.next()], s.particles);
+        return s.rebuilt.tetrahedronCount();
     }
 }
