@@ -1045,15 +1045,23 @@ public final class Delaunay {
     }
 
     /**
-     * Whether a ray from X crosses the hull exactly once (exact predicates; up to three fixed
-     * directions are tried when one grazes an edge or vertex).
+     * Whether every hull cell is positive (X inside its face) and a ray from X crosses the hull
+     * exactly once (exact predicates; up to three fixed directions are tried when one grazes an
+     * edge or vertex).
      */
     private boolean crossedOnce(int n, double diagonal) {
         double[] dirs = {0.5773502691896258, 0.6123724356957945, 0.5400617248673217,
                 -0.6810052246069774, 0.2867927994302826, 0.6737397351596305,
                 0.1419563476584467, -0.8703882797784892, 0.4714045207910317};
         int x3 = 3 * n, y = n + 1, y3 = 3 * y;
-        double len = 2 * diagonal + 1;
+        // every hull cell positive: X strictly on the inner side of its face (cells made by flips
+        // were checked when made; those made by removal and insertion are checked here)
+        for (int g = 0; g < slots; g++) {
+            int o = 8 * g;
+            if (m[o] == DEAD || !isGhost(g)) continue;
+            if (sign(m[o], m[o + 1], m[o + 2], m[o + 3]) <= 0) return false;
+        }
+        double len = 2 * diagonal; // X is inside the bounding box: Y is outside it
         for (int k = 0; k < 3; k++) {
             pts[y3] = pts[x3] + len * dirs[3 * k];
             pts[y3 + 1] = pts[x3 + 1] + len * dirs[3 * k + 1];
