@@ -28,8 +28,14 @@ import org.phaseframe.geom.Tolerances;
  * not inserted; {@link #mergedInto()} records which input index it was merged into. Which of two
  * near points is kept depends on the insertion order (deterministic for a given input).
  *
- * <p><b>Result layout</b> (valid after {@link #build}, until the next build; arrays are live and
- * reused — copy what you keep):
+ * <p><b>Moving points.</b> {@link #update} gives the same tetrahedralisation as {@link #build} for
+ * points that moved since the last call (the liquid state's every step), by repairing the last one:
+ * flips, and removal and reinsertion of the few vertices whose move inverted a tetrahedron; it
+ * rebuilds whenever the repair cannot be certified. Only the order of tetrahedra and hull faces
+ * may differ from a build's.
+ *
+ * <p><b>Result layout</b> (valid after {@link #build} or {@link #update}, until the next call;
+ * arrays are live and reused — copy what you keep):
  * <ul>
  * <li>{@link #tetrahedra()}: 4 input point indices per tetrahedron, tetrahedron t at
  * [4t, 4t+4), every one positively oriented in Shewchuk's sense ({@code Predicates.orient3d > 0},
