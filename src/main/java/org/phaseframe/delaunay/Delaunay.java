@@ -394,26 +394,32 @@ public final class Delaunay {
      * when it can be, rebuilt otherwise. Point i must be the same particle as in the previous call.
      *
      * <p><b>Repair</b> (de Castro, Tournois, Alliez and Devillers, "Filtering relocations on a
-     * Delaunay triangulation", 2009, the rebuild-or-flip decision; Lawson flips in 3D after
-     * Shewchuk's notes): the vertices keep their tetrahedra at the new positions; every finite
-     * tetrahedron must still be positively oriented (exact orient3d) and every hull face must see a
-     * reference point X inside the hull on its inner side. Then faces that are not locally Delaunay
-     * — tested with the same perturbed insphere and hull rule as {@link #build} — are removed by 2-3,
-     * 3-2 and 4-4 flips (the 4-4 flip, with the infinite vertex, is the hull's 2-2 flip), each
-     * done only when every new tetrahedron is positively oriented, the infinite vertex treated as a
-     * point seen from X. The result is certified: all tetrahedra positive, every face locally
-     * Delaunay, the hull crossed exactly once by a ray from X (so the tetrahedra tile the hull once,
-     * and with local Delaunayhood it is the unique perturbed Delaunay tetrahedralisation), and no
-     * edge within the merge distance. Any failure rebuilds ({@link #updateStats()} counts why).
+     * Delaunay triangulation", 2009: flips where the mesh stays valid, removal and reinsertion
+     * where it does not; Lawson flips in 3D after Shewchuk's notes): (1) the vertices take their
+     * new positions, except that the vertex that moved most of each cell the move inverts is held
+     * back at its old position, until every cell is positive (exact orient3d) and every hull face
+     * sees a reference point X inside the hull on its inner side; (2) faces that are not locally
+     * Delaunay — the same perturbed insphere and hull rule as {@link #build} — are removed by 2-3,
+     * 3-2 and 4-4 flips (the 4-4 with the infinite vertex is the hull's 2-2 flip), each only when
+     * every new cell is positive, the infinite vertex treated as a point seen from X; a stuck face
+     * restarts from the moved mesh with its vertices held back too; (3) each held vertex is
+     * removed (its star refilled from the Delaunay tetrahedralisation of its link) and reinserted
+     * at its new position. The result is certified — every cell positive, every face locally
+     * Delaunay, a ray from X crossing the hull once (so the cells tile the hull once), no edge
+     * within the merge distance — and is then the unique perturbed Delaunay tetrahedralisation.
+     * Any failure rebuilds; {@link #updateStats()} counts why.
      *
-     * <p><b>Cost.</b> O(T) filtered predicates (one orient3d per tetrahedron, one insphere per face)
-     * plus O(1) per flip; small moves need few flips. No allocation once the buffers have grown.
+     * <p><b>Cost.</b> O(T) filtered predicates (one orient3d per cell, one insphere per face) plus
+     * O(1) per flip and per relocated vertex; on liquid motion a few hundred flips and a few dozen
+     * relocations per 5,000 points. No allocation once the buffers have grown.
      *
      * @param mergeDistance as for {@link #build}; a different value from the last build's rebuilds
      * @param progress      may be null; called with (done, total) every 65,536 tetrahedra checked
      *                      and by a rebuild as in {@link #build}; false cancels (the result is then empty)
      * @throws IllegalArgumentException  for non-finite coordinates (the previous result stays)
      * @throws CancellationException     when the progress callback asks to stop
+     * @throws IllegalStateException     if a flip leaves a face without neighbour (a bug, as
+     *                                   {@link TriangulationException} in a build)
      */
     public void update(double[] xyz, int n, double mergeDistance, Progress progress) {
         updates++;
