@@ -53,4 +53,10 @@ public record LiquidParameters(ForceLaw forceLaw, double forceFactor, int influe
     public LiquidParameters withTemperature(double t) { return new LiquidParameters(forceLaw, forceFactor, influenceSteps, boundaryReduction, cutoff, t, cooling, damping, settle); }
 
     public LiquidParameters withDamping(double d) { return new LiquidParameters(forceLaw, forceFactor, influenceSteps, boundaryReduction, cutoff, temperature, cooling, d, settle); }
+
+    public LiquidParameters withCutoff(double c) { return new LiquidParameters(forceLaw, forceFactor, influenceSteps, boundaryReduction, c, temperature, cooling, damping, settle); }
+
+    public LiquidParameters withCooling(double c) { return new LiquidParameters(forceLaw, forceFactor, influenceSteps, boundaryReduction, cutoff, temperature, c, damping, settle); }
+
+    public LiquidParameters withSettle(double s) { return new LiquidParameters(forceLaw, forceFactor, influenceSteps, boundaryReduction, cutoff, temperature, cooling, damping, s); }
 }

@@ -53,6 +53,12 @@ public final class Simulation {
     private long bounces;
     private double lastMeanStep;
 
+    /** Does nothing: the checkpoint of a simulation nobody steers while it steps. */
+    private static final Runnable NO_CHECKPOINT = () -> {};
+    /** Particles of the repulsion loop between two checkpoints. */
+    static final int CHECKPOINT_PARTICLES = 256;
+    private Runnable checkpoint = NO_CHECKPOINT;
+
     private final double[] p1 = new double[3];
     private final double[] p2 = new double[3];
     private final double[] kick = new double[3];
@@ -207,8 +213,22 @@ public final class Simulation {
 
     private double liquidTemperature;
 
+    /**
+     * Sets the checkpoint: a hook the stepping thread calls at the start of every step, between the
+     * sub-phases of a liquid step (after the Delaunay rebuild, before the Brownian kick and the
+     * integration) and every {@value #CHECKPOINT_PARTICLES} particles of its repulsion loop. A GUI
+     * uses it to apply parameter changes within a long step instead of after it. The hook runs on the
+     * stepping thread and may call {@link #setGas}, {@link #setLiquid}, {@link #setSolid} and
+     * {@link #setFilter} only (a liquid parameter set mid-loop applies to the particles not yet done;
+     * a boundary force reduction switched on mid-loop waits for the next step); it must not add or
+     * delete particles or change the state. It should be cheap (a volatile read when nothing
+     * changed). With no hook (the default, or {@code null}) stepping is unchanged and reproducible.
+     */
+    public void setCheckpoint(Runnable hook) { checkpoint = hook == null ? NO_CHECKPOINT : hook; }
+
     /** One step of the current state. */
     public void step() {
+        checkpoint.run();
         switch (state) {
             case GAS -> gasStep();
             case LIQUID -> liquidStep();
@@ -347,10 +367,12 @@ public final class Simulation {
     private void liquidStep() {
         clearForces();
         if (updateTopology()) {
+            checkpoint.run();
             repulsion();
         } else {
             dtFailures++;
         }
+        checkpoint.run();
         brownian(liquidTemperature);
         liquidTemperature *= liquid.cooling();
         integrate(1 - liquid.damping(), gas.timeStep());
@@ -363,11 +385,12 @@ public final class Simulation {
         double ell = spacing();
         double inv = 1 / ell;
         double dt0 = gas.timeStep();
-        double scale = liquid.forceFactor() * ell / (dt0 * dt0);
-        double cutoff = liquid.cutoff();
-        double extra = liquid.boundaryReduction() - 1;
-        int k = liquid.influenceSteps();
-        var law = liquid.forceLaw();
+        LiquidParameters lp = liquid;
+        double scale = lp.forceFactor() * ell / (dt0 * dt0);
+        double cutoff = lp.cutoff();
+        double extra = lp.boundaryReduction() - 1;
+        int k = lp.influenceSteps();
+        var law = lp.forceLaw();
         double[] ff = p.forceFactor;
         if (extra > 0) refreshSurfaceDistances();
         if (odometer.length < n) {
@@ -378,6 +401,18 @@ public final class Simulation {
         double[] sd = surfaceDistance, sl = slack, od = odometer;
         double staleness = CROSSING_STALENESS * ell;
         for (int i = 0; i < n; i++) {
+            if (i % CHECKPOINT_PARTICLES == CHECKPOINT_PARTICLES - 1) {
+                checkpoint.run();
+                if (liquid != lp) {
+                    // Set by the checkpoint: applies from this particle on (the surface distances exist only if the reduction was on).
+                    lp = liquid;
+                    scale = lp.forceFactor() * ell / (dt0 * dt0);
+                    cutoff = lp.cutoff();
+                    extra = extra > 0 ? lp.boundaryReduction() - 1 : 0;
+                    k = lp.influenceSteps();
+                    law = lp.forceLaw();
+                }
+            }
             int m = topo.neighbourhood(i, k, false, nbr);
             double xi = p.x[i], yi = p.y[i], zi = p.z[i];
             for (int q = 0; q < m; q++) {

@@ -41,4 +41,6 @@ public record SolidParameters(double axialStiffness, double weightPerLength, dou
     public SolidParameters withGravity(double g) { return new SolidParameters(axialStiffness, weightPerLength, g, damping, groundPlane, settle); }
 
     public SolidParameters withGroundPlane(double z) { return new SolidParameters(axialStiffness, weightPerLength, gravity, damping, z, settle); }
+
+    public SolidParameters withDamping(double d) { return new SolidParameters(axialStiffness, weightPerLength, gravity, d, groundPlane, settle); }
 }
