@@ -2,11 +2,14 @@ package org.phaseframe.io;
 
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.CancellationException;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.geom.Tolerances;
 import org.phaseframe.mesh.Mesh;
 import org.phaseframe.mesh.MeshBuilder;
 import org.phaseframe.mesh.MeshRepair;
 import org.phaseframe.mesh.MeshValidator;
+import org.phaseframe.mesh.PolygonSoup;
 
 /**
  * Loads a volume to fill: reads the OBJ, builds the half-edge mesh, runs the mesh doctor and, when
@@ -29,8 +32,33 @@ public final class VolumeLoader {
 
     /** Loads {@code file}; with {@code repair}, applies the doctor's repairs before judging. */
     public static Loaded load(Path file, boolean repair) throws BadInputException {
-        MeshBuilder.Built built = MeshBuilder.buildWithStats(ObjReader.read(file));
-        return judge(built.mesh(), built.stats(), repair);
+        return load(file, repair, Progress.NONE);
+    }
+
+    /** Stages {@link #load(Path, boolean, Progress)} reports: read, weld and triangulate, doctor. */
+    public static final int STAGES = 3;
+
+    /**
+     * As {@link #load(Path, boolean)}, reporting each finished stage to {@code progress} as
+     * {@code (stage, STAGES)}: the file read and parsed, the mesh welded and triangulated, the doctor's
+     * verdict (with its repairs).
+     *
+     * @throws CancellationException when {@code progress} returns false (at the end of a stage;
+     *         nothing is kept)
+     */
+    public static Loaded load(Path file, boolean repair, Progress progress) throws BadInputException {
+        PolygonSoup soup = ObjReader.read(file);
+        stage(progress, 1, STAGES);
+        MeshBuilder.Built built = MeshBuilder.buildWithStats(soup);
+        stage(progress, 2, STAGES);
+        Loaded l = judge(built.mesh(), built.stats(), repair);
+        stage(progress, 3, STAGES);
+        return l;
+    }
+
+    /** Reports {@code done} of {@code total}; throws CancellationException if the progress asks to stop. */
+    public static void stage(Progress progress, long done, long total) {
+        if (!progress.update(done, total)) throw new CancellationException("cancelled");
     }
 
     /** Judges an already built mesh (generated volumes, the GUI's import). */

@@ -42,5 +42,7 @@ public record SolidParameters(double axialStiffness, double weightPerLength, dou
 
     public SolidParameters withGroundPlane(double z) { return new SolidParameters(axialStiffness, weightPerLength, gravity, damping, z, settle); }
 
+    public SolidParameters withSettle(double s) { return new SolidParameters(axialStiffness, weightPerLength, gravity, damping, groundPlane, s); }
+
     public SolidParameters withDamping(double d) { return new SolidParameters(axialStiffness, weightPerLength, gravity, d, groundPlane, settle); }
 }

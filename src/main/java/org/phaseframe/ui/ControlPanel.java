@@ -35,12 +35,16 @@ final class ControlPanel extends VBox {
     final Button fromVertices = new Button("From volume vertices"), fromFile = new Button("From supports file…"), release = new Button("Release all fixed");
     final ToggleButton placeFixed = new ToggleButton("Place on surface (click)");
     final ParamSlider temperature, gasDamping, stepsPerFrame, forceFactor, influence, reduction, liquidDamping, allowed, minRatio,
-            stiffness, gravity, solidDamping, power, ftLiquidSteps, ftSolidSteps, emitCount, emitRange, randomCount, band, pointSize;
+            liquidTemperature, cooling, cutoff, settle, stiffness, gravity, solidDamping, solidSettle, power, ftLiquidSteps, ftSolidSteps, emitCount, emitRange, randomCount, band, pointSize;
     final ChoiceBox<ForceLaw> forceLaw = new ChoiceBox<>();
     final Spinner<Integer> iterations = new Spinner<>(1, 50, 3);
     final RadioButton liquidOnly = new RadioButton("liquid only"), liquidAndSolid = new RadioButton("liquid and solid");
     private final SimDriver driver;
     private final Selection selection;
+    /** The last parameter change: shown at once when made, then marked when the simulation has applied it. */
+    final Label change = new Label("Parameters: defaults");
+    private long changeVersion = -1;
+    private String changeText = "";
     private VolumeModel shownVolume;
     private boolean syncing;
 
@@ -69,6 +73,9 @@ final class ControlPanel extends VBox {
         for (Button b : new Button[] {gas, liquid, solid}) b.setPrefWidth(80);
         FlowPane states = new FlowPane(6, 6, gas, liquid, solid, pause, step, freezeThaw, iterations);
         getChildren().add(section("State", states, true));
+        change.setWrapText(true);
+        change.setStyle("-fx-font-size: 11px;");
+        getChildren().add(change);
 
         stepsPerFrame = new ParamSlider("Steps per frame", "", "Steps per frame: the Verlet step is looped this many times per drawn frame, which speeds the simulation up (thesis \"Development of the physics simulation sandbox\").",
                 1, 200, 10, ParamSlider.Scale.INTEGER, v -> driver.setStepsPerFrame((int) v));
@@ -101,9 +108,17 @@ final class ControlPanel extends VBox {
                 0, 0.9, l0.damping(), ParamSlider.Scale.LINEAR, v -> driver.setLiquid(p -> p.withDamping(v)));
         allowed = new ParamSlider("Allowable intersecting edge length", "m", "Allowable intersecting edge length (thesis \"Adapted Delaunay tetrahedralisation\"): DT edges crossing the boundary are hidden unless shorter than this.",
                 0, 0.2, 0, ParamSlider.Scale.LINEAR, v -> driver.setFilter(v, minRatioValue()));
+        liquidTemperature = new ParamSlider("Residual temperature (liquid)", "m/s²", "Residual Brownian temperature at the start of the liquid (largest random acceleration per step); it cools by the cooling factor every step.",
+                0, 1, l0.temperature(), ParamSlider.Scale.LINEAR, v -> driver.setLiquid(p -> p.withTemperature(v)));
+        cooling = new ParamSlider("Cooling", "", "Cooling: factor applied to the liquid's residual temperature every step (1 = no cooling).",
+                0.5, 1, l0.cooling(), ParamSlider.Scale.LINEAR, v -> driver.setLiquid(p -> p.withCooling(v)));
+        cutoff = new ParamSlider("Cut-off", "× spacing", "Cut-off of the force law: particles closer than this fraction of the spacing repel as if at the cut-off (bounds the force).",
+                0.05, 0.95, l0.cutoff(), ParamSlider.Scale.LINEAR, v -> driver.setLiquid(p -> p.withCutoff(v)));
+        settle = new ParamSlider("Settled below", "× spacing", "Settling criterion: the liquid counts as settled when the mean particle step falls below this fraction of the spacing.",
+                1e-4, 0.05, l0.settle(), ParamSlider.Scale.LOG, v -> driver.setLiquid(p -> p.withSettle(v)));
         minRatio = new ParamSlider("Minimum radius ratio r/R", "", "Minimum radius ratio r/R (thesis \"Adapted Delaunay tetrahedralisation\"): flat hull tetrahedra below it are rejected, their faces becoming hull faces (0 to 1/3).",
                 0, 1.0 / 3, 0.02, ParamSlider.Scale.LINEAR, v -> driver.setFilter(allowedValue(), v));
-        getChildren().add(section("Liquid", new VBox(2, new Label("Force law"), forceLaw, forceFactor, influence, reduction, liquidDamping, allowed, minRatio), true));
+        getChildren().add(section("Liquid", new VBox(2, new Label("Force law"), forceLaw, forceFactor, influence, reduction, liquidDamping, liquidTemperature, cooling, cutoff, settle, allowed, minRatio), true));
 
         // ---- solid
         SolidParameters s0 = SolidParameters.defaults();
@@ -113,8 +128,10 @@ final class ControlPanel extends VBox {
                 0, 30, s0.gravity(), ParamSlider.Scale.LINEAR, v -> driver.setSolid(p -> p.withGravity(v)));
         solidDamping = new ParamSlider("Damping (solid)", "", "Damping of the solid's dynamic relaxation: fraction of velocity lost per step.",
                 0, 0.5, s0.damping(), ParamSlider.Scale.LINEAR,
-                v -> driver.setSolid(p -> new SolidParameters(p.axialStiffness(), p.weightPerLength(), p.gravity(), v, p.groundPlane(), p.settle())));
-        getChildren().add(section("Solid", new VBox(2, stiffness, gravity, solidDamping), false));
+                v -> driver.setSolid(p -> p.withDamping(v)));
+        solidSettle = new ParamSlider("Settled below (solid)", "× deflection", "The solid counts as settled when the largest node step falls below this fraction of the largest deflection so far.",
+                1e-7, 1e-2, s0.settle(), ParamSlider.Scale.LOG, v -> driver.setSolid(p -> p.withSettle(v)));
+        getChildren().add(section("Solid", new VBox(2, stiffness, gravity, solidDamping, solidSettle), false));
 
         // ---- freeze-thaw
         power = new ParamSlider("forceFactorPower", "", "forceFactorPower (thesis Equations 2 and 3): relative force factors are raised to this power; 4 gave the least deflection.",
@@ -174,6 +191,16 @@ final class ControlPanel extends VBox {
         CheckBox dtg = check("Delaunay edges in the gas (costly)", false, driver::setGasEdges);
         pointSize = new ParamSlider("Point size", "px", "Size of the particles on screen.", 1, 12, view.pointSize, ParamSlider.Scale.LINEAR, v -> view.pointSize = (float) v);
         getChildren().add(section("View", new VBox(3, vol, nrm, par, tr, mem, hid, oth, emi, dtg, pointSize), false));
+
+        for (ParamSlider p : new ParamSlider[] {temperature, gasDamping, stepsPerFrame, forceFactor, influence, reduction, liquidDamping,
+                allowed, minRatio, liquidTemperature, cooling, cutoff, settle, stiffness, gravity, solidDamping, solidSettle, power,
+                ftLiquidSteps, ftSolidSteps}) {
+            p.onAnnounce((name, value) -> {
+                changeText = name + " → " + value;
+                changeVersion = driver.params().version();
+                change.setText(changeText + " (sent)");
+            });
+        }
     }
 
     private double allowedValue() { return allowed.get(); }
@@ -187,19 +214,46 @@ final class ControlPanel extends VBox {
     /** Shows the engine's values for a newly loaded volume (ranges follow its scale), and selection counts. */
     void sync(Snapshot s) {
         deleteSelected.setText("Delete selected (" + selection.size() + ")");
+        if (changeVersion >= 0 && driver.appliedVersion() >= changeVersion) {
+            change.setText(String.format(java.util.Locale.ROOT, "%s (applied after %.0f ms)", changeText, driver.lastParamMs()));
+            changeVersion = -1;
+        }
         if (s == null || s.volume() == null || s.volume() == shownVolume) return;
         shownVolume = s.volume();
+        show(driver.params(), s);
+        changeVersion = -1;
+        change.setText("Parameters: those of " + s.volume().file().getFileName() + " as the simulation has them");
+    }
+
+    /** Shows {@code p} (a new volume's or a loaded session's parameters) without sending anything back. */
+    private void show(SimDriver.Params p, Snapshot s) {
         syncing = true;
         try {
-            Snapshot.Stats st = s.stats();
-            double t = st.gas().temperature();
-            temperature.range(t / 100, t * 20, t);
-            gasDamping.set(st.gas().damping());
+            if (p.gas() != null) {
+                double t = GasParameters.defaults(s.volume().volume()).temperature();
+                temperature.range(t / 100, t * 20, p.gas().temperature());
+                gasDamping.set(p.gas().damping());
+            }
+            stepsPerFrame.set(p.stepsPerFrame());
+            LiquidParameters l = p.liquid();
+            forceLaw.setValue(l.forceLaw());
+            forceFactor.set(l.forceFactor());
+            influence.set(l.influenceSteps());
+            reduction.set(l.boundaryReduction());
+            liquidDamping.set(l.damping());
+            liquidTemperature.set(l.temperature());
+            cooling.set(l.cooling());
+            cutoff.set(l.cutoff());
+            settle.set(l.settle());
+            SolidParameters so = p.solid();
+            stiffness.set(so.axialStiffness());
+            gravity.set(so.gravity());
+            solidDamping.set(so.damping());
+            solidSettle.set(so.settle());
             double diag = s.volume().bounds().diagonal();
-            allowed.range(0, 0.1 * diag, st.allowedCrossing());
-            minRatio.set(st.minRadiusRatio());
+            allowed.range(0, 0.1 * diag, p.allowedCrossing());
+            minRatio.set(p.minRadiusRatio());
             if (s.emitter() != null) emitRange.range(0.01 * diag, 0.6 * diag, s.emitter().size());
-            forceLaw.setValue(st.liquid().forceLaw());
         } finally {
             syncing = false;
         }

@@ -59,7 +59,8 @@ final class GlRenderer {
     private boolean ready;
 
     // what is on the GPU
-    private long uploadedSerial = -1;
+    private float[] upXyz, upNodeStrain, upStrain, upSpringXyz;
+    private byte[] upKind;
     private int[] upMembers, upHidden, upOthers;
     private VolumeModel upVolume;
     private int upFacesHit = -1;
@@ -75,7 +76,6 @@ final class GlRenderer {
     // traces: ring of positions of the first particles
     private float[][] trace = new float[TRACE_LENGTH][];
     private int traceHead, traceFill, traceGeneration = Integer.MIN_VALUE;
-    private long traceSerial = -1;
     private VolumeModel traceVolume;
 
     /** Compiles the program and creates the buffers; call once with a current context. */
@@ -161,11 +161,16 @@ final class GlRenderer {
     private void upload(GL2 gl, Snapshot s, ViewOptions o, Selection sel) {
         if (s.volume() != upVolume) uploadVolume(gl, s.volume());
         if (s.facesHitCount() != upFacesHit) uploadFaceColours(gl, s);
-        if (s.serial() != uploadedSerial || o.pointSize != upPointSize) {
-            uploadedSerial = s.serial();
-            upPointSize = o.pointSize;
-            int n = s.n();
+        int n = s.n();
+        if (s.xyz() != upXyz) {
+            upXyz = s.xyz();
             floats(gl, posVbo, s.xyz(), 3 * n);
+            recordTrace(s);
+        }
+        if (s.kind() != upKind || s.nodeStrain() != upNodeStrain || o.pointSize != upPointSize) {
+            upKind = s.kind();
+            upNodeStrain = s.nodeStrain();
+            upPointSize = o.pointSize;
             float[] col = new float[4 * n], size = new float[n];
             float[] ns = s.nodeStrain();
             float maxNs = 0;
@@ -183,11 +188,14 @@ final class GlRenderer {
             }
             floats(gl, colVbo, col, col.length);
             floats(gl, sizeVbo, size, n);
-            if (s.members() != upMembers) ints(gl, membersIbo, upMembers = s.members());
-            if (s.hidden() != upHidden) ints(gl, hiddenIbo, upHidden = s.hidden());
-            if (s.others() != upOthers) ints(gl, othersIbo, upOthers = s.others());
-            if (s.springs().length > 0) uploadSprings(gl, s);
-            recordTrace(s);
+        }
+        if (s.members() != upMembers) ints(gl, membersIbo, upMembers = s.members());
+        if (s.hidden() != upHidden) ints(gl, hiddenIbo, upHidden = s.hidden());
+        if (s.others() != upOthers) ints(gl, othersIbo, upOthers = s.others());
+        if (s.springs().length > 0 && (s.strain() != upStrain || s.xyz() != upSpringXyz)) {
+            upStrain = s.strain();
+            upSpringXyz = s.xyz();
+            uploadSprings(gl, s);
         }
         int[] selected = sel.indices(s.generation(), s.n());
         if (selected != upSelection) {
@@ -308,8 +316,6 @@ final class GlRenderer {
             traceFill = 0;
             traceHead = 0;
         }
-        if (s.serial() == traceSerial) return;
-        traceSerial = s.serial();
         int t = Math.min(TRACE_PARTICLES, s.n());
         float[] slot = trace[traceHead];
         if (slot == null || slot.length != 3 * t) slot = trace[traceHead] = new float[3 * t];

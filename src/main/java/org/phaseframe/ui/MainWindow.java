@@ -8,7 +8,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
-import java.util.concurrent.Callable;
 import java.util.concurrent.CompletableFuture;
 import java.util.function.Consumer;
 import javafx.animation.AnimationTimer;
@@ -39,6 +38,7 @@ import javafx.stage.FileChooser;
 import javafx.stage.Modality;
 import javafx.stage.Stage;
 import javax.imageio.ImageIO;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.io.BadInputException;
 import processing.core.PApplet;
 
@@ -67,6 +67,7 @@ final class MainWindow {
     private long lastPulse;
     private long lastStatus;
     private final MenuItem dxfItem = new MenuItem("Frame (DXF)…");
+    private volatile String lastError = "";
 
     private MainWindow(Stage stage, AppOptions options) {
         this.stage = stage;
@@ -213,7 +214,22 @@ final class MainWindow {
         });
         MenuItem quit = new MenuItem("Quit");
         quit.setOnAction(e -> stage.fireEvent(new javafx.stage.WindowEvent(stage, javafx.stage.WindowEvent.WINDOW_CLOSE_REQUEST)));
-        Menu file = new Menu("File", null, importVolume, importSupports, new SeparatorMenuItem(), export, shot, new SeparatorMenuItem(), quit);
+        MenuItem openSession = new MenuItem("Open session…");
+        openSession.setOnAction(e -> {
+            Path f = choose("Open session", false, "Phaseframe session", "*.phaseframe");
+            if (f != null) openSession(f);
+        });
+        MenuItem saveSession = new MenuItem("Save session…");
+        saveSession.setOnAction(e -> {
+            FileChooser fc = new FileChooser();
+            fc.setTitle("Save session");
+            fc.setInitialFileName(org.phaseframe.io.SessionFile.FILE_NAME);
+            fc.getExtensionFilters().add(new FileChooser.ExtensionFilter("Phaseframe session", "*.phaseframe"));
+            var f = fc.showSaveDialog(stage);
+            if (f != null) saveSession(f.toPath());
+        });
+        Menu file = new Menu("File", null, importVolume, importSupports, new SeparatorMenuItem(), openSession, saveSession,
+                new SeparatorMenuItem(), export, shot, new SeparatorMenuItem(), quit);
         MenuItem keys = new MenuItem("Mouse and keys");
         keys.setOnAction(e -> info("Mouse and keys", List.of("Left drag: orbit; right or middle drag: pan; wheel: zoom; f: frame the volume.",
                 "Left drag on the yellow emitter cube: move it.", "Click a particle: select it; shift-click: add or remove.",
@@ -248,19 +264,46 @@ final class MainWindow {
     }
 
     private void report(Throwable x, String line) {
+        report("Export failed", x, line);
+    }
+
+    private void report(String title, Throwable x, String line) {
         if (x == null) {
             status.setText(line);
             return;
         }
         Throwable c = x instanceof java.util.concurrent.CompletionException && x.getCause() != null ? x.getCause() : x;
-        error("Export failed", List.of(String.valueOf(c.getMessage())));
+        error(title, List.of(String.valueOf(c.getMessage())));
+    }
+
+    // ------------------------------------------------------------------ sessions
+
+    /** Save session: encodes the run between two steps and writes it atomically; reports in the status bar or a dialog. */
+    CompletableFuture<String> saveSession(Path file) {
+        CompletableFuture<String> done = driver.saveSession(file);
+        done.whenComplete((line, x) -> Platform.runLater(() -> report("Save session failed", x, line)));
+        return done;
+    }
+
+    /**
+     * Open session: reads and checks the file off the FX thread (progress and Cancel); a refused file
+     * is a one-line error dialog and the current run stays as it is; a good one replaces it, paused.
+     */
+    Task<?> openSession(Path file) {
+        record Opened(VolumeModel volume, org.phaseframe.io.Session session) {}
+        return background("Opening session " + file.getFileName(), progress -> {
+            org.phaseframe.io.Session s = org.phaseframe.io.SessionFile.load(file);
+            org.phaseframe.io.VolumeLoader.stage(progress, 1, VolumeModel.SESSION_STAGES);
+            return new Opened(VolumeModel.fromSession(s, file, progress), s);
+        }, o -> driver.openSession(o.volume(), o.session()),
+                x -> error("Open session", x instanceof BadInputException b ? b.problems() : List.of(file + ": " + Launcher.rootMessage(x))));
     }
 
     // ------------------------------------------------------------------ import
 
     private void loadStartVolume() {
         Path f = options.volume();
-        background("Loading " + f.getFileName(), () -> VolumeModel.load(f, false), v -> {
+        background("Loading " + f.getFileName(), p -> VolumeModel.load(f, false, p), v -> {
             driver.loadVolume(v);
             if (options.supports() != null) importSupports(options.supports(), true);
             else driver.fixedFromVertices(0.04, true);
@@ -268,9 +311,12 @@ final class MainWindow {
         }, x -> volumeProblem(f, x));
     }
 
-    /** Reads and checks a volume off the FX thread; on success replaces the scene (and shows the doctor's report). */
-    void importVolume(Path file, boolean repair, boolean showReport) {
-        background((repair ? "Repairing " : "Loading ") + file.getFileName(), () -> VolumeModel.load(file, repair), v -> {
+    /**
+     * Reads and checks a volume off the FX thread (progress by stage, Cancel); on success replaces the
+     * scene (and shows the doctor's report); cancelled or refused, the current volume and run stay.
+     */
+    Task<?> importVolume(Path file, boolean repair, boolean showReport) {
+        return background((repair ? "Repairing " : "Loading ") + file.getFileName(), p -> VolumeModel.load(file, repair, p), v -> {
             driver.loadVolume(v);
             if (showReport) info("Mesh doctor: " + file.getFileName(), v.summary());
         }, x -> volumeProblem(file, x));
@@ -297,16 +343,31 @@ final class MainWindow {
     }
 
     void importSupports(Path file, boolean support) {
-        background("Reading " + file.getFileName(), () -> org.phaseframe.io.SupportsReader.read(file).xyz(),
+        background("Reading " + file.getFileName(), p -> org.phaseframe.io.SupportsReader.read(file).xyz(),
                 pts -> driver.fixedAtPoints(pts, support, "from " + file.getFileName()),
                 x -> error("Supports", x instanceof BadInputException b ? b.problems() : List.of(Launcher.rootMessage(x))));
     }
 
-    /** Runs {@code work} on a background thread with a progress dialog (shown after 300 ms) and a cancel button. */
-    private <T> void background(String title, Callable<T> work, Consumer<T> done, Consumer<Throwable> failed) {
+    /** Work for {@link #background}: reports progress and stops (CancellationException) when the progress says so. */
+    @FunctionalInterface
+    interface Work<T> {
+        T call(Progress progress) throws Exception;
+    }
+
+    /**
+     * Runs {@code work} on a background thread with a progress dialog (shown after 300 ms) and a
+     * Cancel button. Cancel answers at once: the dialog closes, the result will be dropped and the
+     * work stops at its next progress report; nothing it built replaces the current state.
+     */
+    private <T> Task<T> background(String title, Work<T> work, Consumer<T> done, Consumer<Throwable> failed) {
         Task<T> task = new Task<>() {
             @Override
-            protected T call() throws Exception { return work.call(); }
+            protected T call() throws Exception {
+                return work.call((d, total) -> {
+                    if (total > 0) updateProgress(d, total);
+                    return !isCancelled();
+                });
+            }
         };
         Stage dialog = new Stage();
         dialog.initOwner(stage);
@@ -323,11 +384,13 @@ final class MainWindow {
         later.setOnFinished(e -> { if (task.isRunning()) dialog.show(); });
         later.play();
         task.setOnSucceeded(e -> { later.stop(); dialog.close(); done.accept(task.getValue()); });
+        bar.progressProperty().bind(task.progressProperty());
         task.setOnFailed(e -> { later.stop(); dialog.close(); failed.accept(task.getException()); });
-        task.setOnCancelled(e -> { later.stop(); dialog.close(); status.setText(title + ": cancelled"); });
+        task.setOnCancelled(e -> { later.stop(); dialog.close(); status.setText(title + ": cancelled; nothing changed"); });
         Thread t = new Thread(task, "phaseframe-background");
         t.setDaemon(true);
         t.start();
+        return task;
     }
 
     private void info(String title, List<String> lines) {
@@ -339,7 +402,11 @@ final class MainWindow {
         a.show();
     }
 
+    /** The last error shown in a dialog, title and lines (for tests). */
+    String lastError() { return lastError; }
+
     private void error(String title, List<String> lines) {
+        lastError = title + ": " + String.join(" / ", lines);
         Alert a = new Alert(Alert.AlertType.ERROR);
         a.initOwner(stage);
         a.setTitle(title);

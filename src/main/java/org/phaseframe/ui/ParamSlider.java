@@ -25,9 +25,12 @@ final class ParamSlider extends VBox {
     private final Scale scale;
     private double min, max;
     private boolean setting;
+    private final String name;
+    private java.util.function.BiConsumer<String, String> announce = (n, v) -> {};
 
     ParamSlider(String name, String unit, String tooltip, double min, double max, double initial, Scale scale, DoubleConsumer onChange) {
         this.unit = unit;
+        this.name = name;
         this.scale = scale;
         this.min = min;
         this.max = max;
@@ -50,9 +53,18 @@ final class ParamSlider extends VBox {
         slider.valueProperty().addListener((obs, was, now) -> {
             double v = toValue(now.doubleValue());
             show(v);
-            if (!setting) onChange.accept(v);
+            if (setting) return;
+            try {
+                onChange.accept(v);
+                announce.accept(name, value.getText());
+            } catch (IllegalArgumentException e) {
+                announce.accept(name, "refused: " + e.getMessage());
+            }
         });
     }
+
+    /** Called after each user change with the parameter's name and its shown value (or why it was refused). */
+    void onAnnounce(java.util.function.BiConsumer<String, String> a) { announce = a; }
 
     /** Shows {@code v} without calling the consumer. */
     void set(double v) {

@@ -17,7 +17,10 @@ import org.phaseframe.delaunay.Delaunay;
 import org.phaseframe.delaunay.FrameQuality;
 import org.phaseframe.delaunay.Topology;
 import org.phaseframe.geom.Aabb;
+import org.phaseframe.io.AtomicFiles;
 import org.phaseframe.io.ParticlesCsv;
+import org.phaseframe.io.Session;
+import org.phaseframe.io.SessionFile;
 import org.phaseframe.sim.Emitter;
 import org.phaseframe.sim.FreezeThaw;
 import org.phaseframe.sim.GasParameters;
@@ -61,6 +64,24 @@ final class SimDriver {
 
     private record Queued(Command command, long sentNanos) {}
 
+    /**
+     * The panel's parameters, published by the FX thread in one atomic reference and picked up by
+     * the simulation thread at its next checkpoint ({@link Simulation#setCheckpoint}): at the start of
+     * every step, between the sub-phases of a liquid step and every few hundred particles of its
+     * repulsion, and around the frame classification — so a change reaches the simulation within a
+     * fraction of a long step. Immutable; {@code gas} is null before a volume is loaded.
+     *
+     * @param version   increases with every change
+     * @param sentNanos {@link System#nanoTime()} of the change
+     */
+    record Params(long version, long sentNanos, int stepsPerFrame, GasParameters gas, LiquidParameters liquid, SolidParameters solid,
+                  double allowedCrossing, double minRadiusRatio) {
+
+        Params next(int k, GasParameters g, LiquidParameters l, SolidParameters so, double allowed, double minRatio) {
+            return new Params(version + 1, System.nanoTime(), k, g, l, so, allowed, minRatio);
+        }
+    }
+
     /** Longest time a batch of steps runs before a snapshot is published (ns). */
     private static final long BATCH_NANOS = 100_000_000L;
     /** Interval between chart samples (ns). */
@@ -70,11 +91,16 @@ final class SimDriver {
 
     private final LinkedBlockingQueue<Queued> queue = new LinkedBlockingQueue<>();
     private final AtomicReference<Snapshot> latest = new AtomicReference<>();
+    private final AtomicReference<Params> params = new AtomicReference<>(
+            new Params(0, System.nanoTime(), 10, null, LiquidParameters.defaults(), SolidParameters.defaults(), 0, 0.02));
+    private volatile long appliedVersion;
+    private volatile double lastParamMs, maxParamMs;
     final ConcurrentLinkedQueue<ChartSample> samples = new ConcurrentLinkedQueue<>();
     final ConcurrentLinkedQueue<Iteration> iterations = new ConcurrentLinkedQueue<>();
     private final Thread thread;
     private volatile boolean stopped;
     private final long seed;
+    private long sessionSeed;
 
     // ---- owned by the simulation thread
     private VolumeModel volume;
@@ -107,6 +133,7 @@ final class SimDriver {
     private int[] springsCopy = Snapshot.NO_INTS;
     private boolean springsCurrent;
     private boolean[] facesHitCopy = new boolean[0];
+    private byte[] kindCopy = new byte[0];
     private int facesHitCount = -1;
 
     private long windowStart = System.nanoTime();
@@ -124,6 +151,7 @@ final class SimDriver {
 
     SimDriver(long seed) {
         this.seed = seed;
+        this.sessionSeed = seed;
         thread = new Thread(this::loop, "phaseframe-simulation");
         thread.setDaemon(true);
     }
@@ -188,38 +216,43 @@ final class SimDriver {
         });
     }
 
-    void setStepsPerFrame(int k) { send(d -> d.stepsPerFrame = Math.max(1, k)); }
+    /** Publishes a parameter change at once (see {@link Params}); throws IllegalArgumentException, unpublished, if a value is refused. */
+    private void change(UnaryOperator<Params> f) {
+        params.updateAndGet(f);
+    }
+
+    void setStepsPerFrame(int k) {
+        change(p -> p.next(Math.max(1, k), p.gas(), p.liquid(), p.solid(), p.allowedCrossing(), p.minRadiusRatio()));
+    }
 
     void setGas(UnaryOperator<GasParameters> f) {
-        send(d -> {
-            if (d.gas == null) return;
-            d.gas = f.apply(d.gas);
-            if (d.sim != null) d.sim.setGas(d.gas);
-        });
+        change(p -> p.gas() == null ? p : p.next(p.stepsPerFrame(), f.apply(p.gas()), p.liquid(), p.solid(), p.allowedCrossing(), p.minRadiusRatio()));
     }
 
     void setLiquid(UnaryOperator<LiquidParameters> f) {
-        send(d -> {
-            d.liquid = f.apply(d.liquid);
-            if (d.sim != null) d.sim.setLiquid(d.liquid);
-        });
+        change(p -> p.next(p.stepsPerFrame(), p.gas(), f.apply(p.liquid()), p.solid(), p.allowedCrossing(), p.minRadiusRatio()));
     }
 
     void setSolid(UnaryOperator<SolidParameters> f) {
-        send(d -> {
-            d.solid = f.apply(d.solid);
-            if (d.sim != null) d.sim.setSolid(d.solid);
-        });
+        change(p -> p.next(p.stepsPerFrame(), p.gas(), p.liquid(), f.apply(p.solid()), p.allowedCrossing(), p.minRadiusRatio()));
     }
 
     void setFilter(double allowed, double minRatio) {
-        send(d -> {
-            d.allowedCrossing = allowed;
-            d.minRadiusRatio = minRatio;
-            if (d.sim != null) d.sim.setFilter(allowed, minRatio);
-            d.classifiedVersion = -1;
-        });
+        if (!(allowed >= 0) || !Double.isFinite(allowed)) throw new IllegalArgumentException("allowable intersecting edge length must be ≥ 0 m, got " + allowed);
+        if (!(minRatio >= 0 && minRatio <= 1.0 / 3)) throw new IllegalArgumentException("minimum radius ratio r/R must be in [0, 1/3], got " + minRatio);
+        change(p -> p.next(p.stepsPerFrame(), p.gas(), p.liquid(), p.solid(), allowed, minRatio));
     }
+
+    /** The parameters as last published (what the panel shows), whether or not the simulation has picked them up yet. */
+    Params params() { return params.get(); }
+
+    /** Version of the parameters the simulation thread has applied. */
+    long appliedVersion() { return appliedVersion; }
+
+    /** Time from publishing the last applied parameter change to its application (ms), and the largest so far. */
+    double lastParamMs() { return lastParamMs; }
+
+    double maxParamMs() { return maxParamMs; }
 
     void setForceFactorPower(double p) { send(d -> d.forceFactorPower = p); }
 
@@ -363,18 +396,79 @@ final class SimDriver {
         return done;
     }
 
+    /**
+     * Saves the whole run as a session ({@link SessionFile}): the state is encoded on the simulation
+     * thread between two steps, the file is written atomically off it. Completes with a one-line
+     * result, or exceptionally (nothing is written then).
+     */
+    CompletableFuture<String> saveSession(Path file) {
+        CompletableFuture<byte[]> encoded = new CompletableFuture<>();
+        String[] line = new String[1];
+        send(d -> {
+            try {
+                if (d.sim == null) throw new IllegalStateException("nothing to save: no volume loaded");
+                var m = d.volume.mesh();
+                encoded.complete(SessionFile.encode(new Session(d.volume.file().getFileName().toString(), m.xyz(), m.triangles(), d.sessionSeed, d.sim)));
+                line[0] = d.sim.particles().size() + " particles (" + d.sim.state() + ", step " + d.sim.steps() + ") saved to " + file;
+            } catch (Exception e) {
+                encoded.completeExceptionally(e);
+            }
+        });
+        return encoded.thenApplyAsync(bytes -> {
+            try {
+                AtomicFiles.write(file, bytes);
+            } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(file + ": cannot write the session: " + e.getMessage(), e);
+            }
+            return line[0];
+        });
+    }
+
+    /**
+     * Replaces the volume and the simulation with a loaded session's ({@link VolumeModel#fromSession}),
+     * paused, its parameters published to the panel. The simulation continues as the saved run would.
+     */
+    void openSession(VolumeModel v, Session s) {
+        send(d -> {
+            d.volume = v;
+            d.sim = s.simulation();
+            d.sessionSeed = s.seed();
+            double vol = v.volume();
+            d.emitter = Emitter.defaultFor(v.boundary(), v.bounds(), vol, new Rng(s.seed()));
+            Simulation loaded = d.sim;
+            d.params.updateAndGet(p -> p.next(p.stepsPerFrame(), loaded.gas(), loaded.liquid(), loaded.solid(), loaded.allowedCrossing(),
+                    loaded.minRadiusRatio()));
+            d.started(loaded);
+            d.running = false;
+            d.ftPhase = Phase.NONE;
+            d.ftLeft = 0;
+            d.facesHitCopy = new boolean[v.boundary().faceCount()];
+            d.facesHitCount = -1;
+            d.springsCurrent = false;
+            d.classifiedVersion = -1;
+            d.iterations.clear();
+            // Not particlesChanged(): that resets the simulation's caches, and the run is to go on exactly.
+            d.generation++;
+            d.positionsVersion++;
+            d.message = "opened session of " + v.file().getFileName() + ": " + loaded.particles().size() + " particles, " + loaded.state()
+                    + ", step " + loaded.steps();
+            d.dirty = true;
+        });
+    }
+
     // ------------------------------------------------------------------ the loop
 
     private void loop() {
         while (!stopped) {
             try {
+                checkpoint();
                 drain();
                 if (sim != null && running) {
                     runBatch();
                     publish();
                 } else {
                     if (dirty || classificationStale()) publish();
-                    Queued q = queue.poll(20, TimeUnit.MILLISECONDS);
+                    Queued q = queue.poll(10, TimeUnit.MILLISECONDS);
                     if (q != null) apply(q);
                 }
             } catch (InterruptedException e) {
@@ -398,6 +492,42 @@ final class SimDriver {
         }
         // Answer at once: the panel sees the change before the next (possibly long) step.
         if (any) publish();
+    }
+
+    /**
+     * On the simulation thread (also called by the simulation within a step): applies the published
+     * parameters if they changed since the last call, and republishes the latest snapshot with the
+     * new figures so that the panel sees them applied. Cheap when nothing changed (one volatile read).
+     */
+    private void checkpoint() {
+        Params p = params.get();
+        if (p.version() == appliedVersion) return;
+        stepsPerFrame = p.stepsPerFrame();
+        if (p.gas() != null) gas = p.gas();
+        liquid = p.liquid();
+        solid = p.solid();
+        boolean filter = p.allowedCrossing() != allowedCrossing || p.minRadiusRatio() != minRadiusRatio;
+        allowedCrossing = p.allowedCrossing();
+        minRadiusRatio = p.minRadiusRatio();
+        if (sim != null) {
+            sim.setGas(gas);
+            sim.setLiquid(liquid);
+            sim.setSolid(solid);
+            if (filter) {
+                sim.setFilter(allowedCrossing, minRadiusRatio);
+                classifiedVersion = -1;
+            }
+        }
+        double ms = (System.nanoTime() - p.sentNanos()) * 1e-6;
+        lastParamMs = ms;
+        maxParamMs = Math.max(maxParamMs, ms);
+        appliedVersion = p.version();
+        Snapshot l = latest.get();
+        if (l != null && l.volume() == volume) {
+            latest.set(new Snapshot(++serial, l.generation(), l.volume(), l.n(), l.xyz(), l.kind(), l.members(), l.hidden(), l.others(),
+                    l.springs(), l.strain(), l.nodeStrain(), l.facesHit(), l.facesHitCount(), l.emitter(), stats(l.stats().tetrahedra(), l.stats().kineticEnergy())));
+        }
+        dirty = true;
     }
 
     private void apply(Queued q) {
@@ -487,14 +617,14 @@ final class SimDriver {
 
     private void replaceVolume(VolumeModel v) {
         volume = v;
+        sessionSeed = seed;
         Rng rng = new Rng(seed);
-        gas = GasParameters.defaults(v.volume());
-        sim = new Simulation(v.boundary(), new Particles(1024), gas, rng, v.volume());
-        sim.setLiquid(liquid);
-        sim.setSolid(solid);
+        GasParameters g = GasParameters.defaults(v.volume());
+        sim = new Simulation(v.boundary(), new Particles(1024), g, rng, v.volume());
         // The allowable intersecting edge length is a length in the volume's units: keep it within its scale.
-        allowedCrossing = Math.min(allowedCrossing, 0.1 * v.bounds().diagonal());
-        sim.setFilter(allowedCrossing, minRadiusRatio);
+        double cap = 0.1 * v.bounds().diagonal();
+        params.updateAndGet(p -> p.next(p.stepsPerFrame(), g, p.liquid(), p.solid(), Math.min(p.allowedCrossing(), cap), p.minRadiusRatio()));
+        started(sim);
         emitter = Emitter.defaultFor(v.boundary(), v.bounds(), v.volume(), rng);
         running = false;
         ftPhase = Phase.NONE;
@@ -503,6 +633,17 @@ final class SimDriver {
         facesHitCount = -1;
         iterations.clear();
         particlesChanged("loaded " + v.file().getFileName());
+    }
+
+    /** Makes {@code s} the driven simulation: applies the published parameters to it and steers it through the checkpoint. */
+    private void started(Simulation s) {
+        appliedVersion = -1;
+        checkpoint();
+        s.setGas(gas);
+        s.setLiquid(liquid);
+        s.setSolid(solid);
+        s.setFilter(allowedCrossing, minRadiusRatio);
+        s.setCheckpoint(this::checkpoint);
     }
 
     // ------------------------------------------------------------------ snapshots
@@ -535,14 +676,21 @@ final class SimDriver {
             classifiedGeneration = generation;
         }
         float[] xyz = new float[3 * n];
-        byte[] kind = new byte[n];
+        // The kinds change only with commands: share the previous array while they are the same (the viewport then skips its upload).
+        byte[] kind = kindCopy.length == n ? kindCopy : new byte[n];
+        for (int i = 0; i < n && kind == kindCopy; i++) {
+            if (kindCopy[i] != kindOf(p, i)) kind = new byte[n];
+        }
+        if (kind != kindCopy) {
+            for (int i = 0; i < n; i++) kind[i] = kindOf(p, i);
+            kindCopy = kind;
+        }
         double ke = 0, dt = gas.timeStep();
         int free = 0;
         for (int i = 0; i < n; i++) {
             xyz[3 * i] = (float) p.x[i];
             xyz[3 * i + 1] = (float) p.y[i];
             xyz[3 * i + 2] = (float) p.z[i];
-            kind[i] = p.support[i] ? Snapshot.SUPPORT : p.fixed[i] ? Snapshot.FIXED : Snapshot.FREE;
             if (!p.fixed[i]) {
                 double vx = p.x[i] - p.px[i], vy = p.y[i] - p.py[i], vz = p.z[i] - p.pz[i];
                 ke += 0.5 * (vx * vx + vy * vy + vz * vz);
@@ -583,6 +731,10 @@ final class SimDriver {
                 nodeStrain, facesHitCopy, facesHitCount, emitter, stats(tetrahedra, ke)));
     }
 
+    private static byte kindOf(Particles p, int i) {
+        return p.support[i] ? Snapshot.SUPPORT : p.fixed[i] ? Snapshot.FIXED : Snapshot.FREE;
+    }
+
     private Snapshot.Stats stats(int tets, double ke) {
         State state = sim == null ? State.GAS : sim.state();
         return new Snapshot.Stats(state, running, sim == null ? 0 : sim.steps(), running ? stepsPerSecond : 0, tets,
@@ -593,6 +745,7 @@ final class SimDriver {
 
     /** Classifies every DT edge of the current positions (adapted frame) into the three drawn lists. */
     private void classify() {
+        checkpoint();
         long t0 = System.nanoTime();
         classifiedGeneration = generation;
         classifiedVersion = positionsVersion;
@@ -639,6 +792,7 @@ final class SimDriver {
         }
         lastClassifyEnd = System.nanoTime();
         classifyCost = lastClassifyEnd - t0;
+        checkpoint();
     }
 
     // ------------------------------------------------------------------ export

@@ -6,9 +6,12 @@ import org.phaseframe.boundary.Boundary;
 import org.phaseframe.boundary.SurfaceContact;
 import org.phaseframe.geom.Aabb;
 import org.phaseframe.geom.Tolerances;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.io.BadInputException;
+import org.phaseframe.io.Session;
 import org.phaseframe.io.VolumeLoader;
 import org.phaseframe.mesh.Mesh;
+import org.phaseframe.mesh.MeshBuilder;
 import org.phaseframe.mesh.MeshValidator;
 
 /**
@@ -23,12 +26,49 @@ import org.phaseframe.mesh.MeshValidator;
 record VolumeModel(Path file, Mesh mesh, Boundary boundary, SurfaceContact contact, Tolerances tolerances,
                    MeshValidator.Report report, List<String> repairs, double volume, double[] normals) {
 
-    /** Loads and checks {@code file} (the mesh doctor; with {@code repair}, its repairs) and builds the boundary. */
-    static VolumeModel load(Path file, boolean repair) throws BadInputException {
-        VolumeLoader.Loaded v = VolumeLoader.load(file, repair);
+    /** Stages reported by {@link #load}: read, weld and triangulate, doctor, boundary (BVH and grid), surface contact. */
+    static final int LOAD_STAGES = VolumeLoader.STAGES + 2;
+
+    /** Stages reported by {@link #fromSession}: the session read (with its boundary), doctor, surface contact. */
+    static final int SESSION_STAGES = 3;
+
+    /**
+     * Loads and checks {@code file} (the mesh doctor; with {@code repair}, its repairs) and builds the
+     * boundary, reporting each finished stage as {@code (stage, LOAD_STAGES)}.
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false, at the
+     *         end of the stage running (the boundary build of a 60,000-face mesh is the longest, about 1 s)
+     */
+    static VolumeModel load(Path file, boolean repair, Progress progress) throws BadInputException {
+        VolumeLoader.Loaded v = VolumeLoader.load(file, repair, (done, total) -> progress.update(done, LOAD_STAGES));
         Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
-        return new VolumeModel(file, v.mesh(), b, new SurfaceContact(v.mesh(), b), v.tolerances(), v.report(),
-                v.actions(), v.report().volume(), b.faceNormals());
+        VolumeLoader.stage(progress, VolumeLoader.STAGES + 1, LOAD_STAGES);
+        SurfaceContact c = new SurfaceContact(v.mesh(), b);
+        VolumeLoader.stage(progress, LOAD_STAGES, LOAD_STAGES);
+        return new VolumeModel(file, v.mesh(), b, c, v.tolerances(), v.report(), v.actions(), v.report().volume(), b.faceNormals());
+    }
+
+    /**
+     * The volume of a loaded session: its mesh (in the session's vertex and face order, so faces match
+     * the session's boundary) judged by the doctor for the report, with the session's own boundary.
+     * Reports stages 2 and 3 of {@code SESSION_STAGES} (stage 1 is reading the file).
+     *
+     * @throws BadInputException when the saved mesh no longer passes the doctor
+     */
+    static VolumeModel fromSession(Session s, Path file, Progress progress) throws BadInputException {
+        Mesh mesh = MeshBuilder.fromTriangles(s.volumeName(), s.meshXyz(), s.meshTriangles());
+        VolumeLoader.Loaded v = VolumeLoader.judge(mesh, null, false);
+        VolumeLoader.stage(progress, 2, SESSION_STAGES);
+        Boundary b = s.simulation().boundary();
+        SurfaceContact c = new SurfaceContact(mesh, b);
+        VolumeLoader.stage(progress, 3, SESSION_STAGES);
+        Path name;
+        try {
+            name = Path.of(s.volumeName().isBlank() ? file.getFileName().toString() : s.volumeName());
+        } catch (java.nio.file.InvalidPathException e) {
+            name = file.getFileName();
+        }
+        return new VolumeModel(name, mesh, b, c, b.tolerances(), v.report(), List.of(), s.simulation().volume(), b.faceNormals());
     }
 
     Aabb bounds() { return mesh.bounds(); }

@@ -35,10 +35,12 @@ class ParametersTest {
     }
 
     @Test
-    void solidDampingBuilder() {
+    void solidDampingAndSettleBuilders() {
         SolidParameters d = SolidParameters.defaults();
         assertEquals(new SolidParameters(d.axialStiffness(), d.weightPerLength(), d.gravity(), 0.25, d.groundPlane(), d.settle()), d.withDamping(0.25));
         assertThrows(IllegalArgumentException.class, () -> d.withDamping(1));
         assertThrows(IllegalArgumentException.class, () -> d.withDamping(-0.01));
+        assertEquals(new SolidParameters(d.axialStiffness(), d.weightPerLength(), d.gravity(), d.damping(), d.groundPlane(), 3e-4), d.withSettle(3e-4));
+        assertThrows(IllegalArgumentException.class, () -> d.withSettle(0));
     }
 }

@@ -19,7 +19,7 @@ class PickingTest {
 
     @Test
     void rayThroughTheCentreOfTheViewHitsTheTargetAndProjectsBack() throws Exception {
-        VolumeModel v = VolumeModel.load(Path.of("resources/meshes/cube.obj"), false);
+        VolumeModel v = VolumeModel.load(Path.of("resources/meshes/cube.obj"), false, org.phaseframe.geom.Progress.NONE);
         Camera c = new Camera();
         c.fit(v.bounds());
         c.update(800, 600);
