@@ -189,8 +189,9 @@ final class ControlPanel extends VBox {
         CheckBox oth = check("Edges of rejected tetrahedra", view.others, b -> view.others = b);
         CheckBox emi = check("Emitter cube", view.emitter, b -> view.emitter = b);
         CheckBox dtg = check("Delaunay edges in the gas (costly)", false, driver::setGasEdges);
+        CheckBox turn = check("Turntable (the view turns slowly)", false, b -> view.turntable = b ? 2 : 0);
         pointSize = new ParamSlider("Point size", "px", "Size of the particles on screen.", 1, 12, view.pointSize, ParamSlider.Scale.LINEAR, v -> view.pointSize = (float) v);
-        getChildren().add(section("View", new VBox(3, vol, nrm, par, tr, mem, hid, oth, emi, dtg, pointSize), false));
+        getChildren().add(section("View", new VBox(3, vol, nrm, par, tr, mem, hid, oth, emi, dtg, turn, pointSize), false));
 
         for (ParamSlider p : new ParamSlider[] {temperature, gasDamping, stepsPerFrame, forceFactor, influence, reduction, liquidDamping,
                 allowed, minRatio, liquidTemperature, cooling, cutoff, settle, stiffness, gravity, solidDamping, solidSettle, power,

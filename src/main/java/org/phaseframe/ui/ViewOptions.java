@@ -23,6 +23,15 @@ final class ViewOptions {
     volatile Tool tool = Tool.SELECT;
     /** Fixed particles placed by clicking are supports (fixed in liquid and solid), else liquid only. */
     volatile boolean placeSupports = true;
+    /** Turntable: the view turns about the vertical axis by this many pixels of orbit per frame (0 = still). */
+    volatile double turntable;
+
+    /** A number that changes whenever a drawn option changes (the viewport redraws only then, or when the scene or camera changes). */
+    int stamp() {
+        int h = (volume ? 1 : 0) | (normals ? 2 : 0) | (particles ? 4 : 0) | (traces ? 8 : 0) | (members ? 16 : 0) | (hidden ? 32 : 0)
+                | (others ? 64 : 0) | (emitter ? 128 : 0);
+        return 31 * h + Float.floatToIntBits(pointSize);
+    }
 
     enum Tool { SELECT, PLACE_FIXED }
 }

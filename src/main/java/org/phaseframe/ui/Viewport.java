@@ -1,5 +1,6 @@
 package org.phaseframe.ui;
 
+import com.jogamp.newt.opengl.GLWindow;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL2;
 import java.nio.ByteBuffer;
@@ -21,6 +22,12 @@ import processing.opengl.PJOGL;
  * "place fixed" tool, puts a fixed particle where the ray meets the surface. Key {@code f} frames
  * the volume. Runs on Processing's animation thread; other threads only read {@link #fps()} and
  * request screenshots.
+ *
+ * <p>A frame is drawn only when something it shows changed — a new snapshot, the camera, the view
+ * options, the selection, a drag, the window size, a screenshot request — or a second has passed;
+ * otherwise the animation tick returns at once and the buffers are not swapped (the window keeps the
+ * last frame). On software OpenGL this leaves the cores to the simulation and the panel whenever the
+ * picture is still. {@link #fps()} counts drawn frames.
  */
 public final class Viewport extends PApplet {
 
@@ -44,6 +51,16 @@ public final class Viewport extends PApplet {
     private volatile double drawMs;
     private long lastLog = System.nanoTime();
     private volatile boolean started;
+    /** Longest time a still picture is left without a redraw (ns): repairs whatever the window system did to it. */
+    private static final long REFRESH_NANOS = 1_000_000_000L;
+    // what the last drawn frame showed
+    private Snapshot drawnSnapshot;
+    private final float[] drawnMvp = new float[16];
+    private int drawnOptions, drawnW, drawnH;
+    private int[] drawnSelection;
+    private Emitter drawnDrag;
+    private long drawnAt;
+    private GLWindow window;
 
     // mouse state
     private int pressX, pressY;
@@ -80,7 +97,7 @@ public final class Viewport extends PApplet {
 
     @Override
     public void settings() {
-        size(initialWidth, initialHeight, P3D);
+        size(initialWidth, initialHeight, SingleSampleGraphics.class.getName());
         pixelDensity(1);
         smooth(0);
     }
@@ -90,6 +107,16 @@ public final class Viewport extends PApplet {
         frameRate(60);
         surface.setTitle("Phaseframe viewport");
         surface.setResizable(true);
+        // Frames that change nothing are not drawn and not swapped (see the class comment).
+        window = (GLWindow) surface.getNative();
+        window.setAutoSwapBufferMode(false);
+    }
+
+    /** Whether this tick can keep the last frame: nothing it shows changed (call after the camera update). */
+    private boolean unchanged(Snapshot s, int[] sel, long now) {
+        return s == drawnSnapshot && java.util.Arrays.equals(camera.matrix(), drawnMvp) && options.stamp() == drawnOptions
+                && width == drawnW && height == drawnH && sel == drawnSelection && dragEmitter == drawnDrag && shot == null
+                && now - drawnAt < REFRESH_NANOS && drawnSnapshot != null;
     }
 
     @Override
@@ -100,8 +127,20 @@ public final class Viewport extends PApplet {
             framed = s.volume();
             camera.fit(framed.bounds());
         }
+        double spin = options.turntable;
+        if (spin != 0) camera.orbit(spin, 0);
         camera.update(width, height);
         long t0 = System.nanoTime();
+        int[] sel = s == null ? null : selection.indices(s.generation(), s.n());
+        if (unchanged(s, sel, t0)) return;
+        drawnSnapshot = s;
+        System.arraycopy(camera.matrix(), 0, drawnMvp, 0, 16);
+        drawnOptions = options.stamp();
+        drawnW = width;
+        drawnH = height;
+        drawnSelection = sel;
+        drawnDrag = dragEmitter;
+        drawnAt = t0;
         // A cleared frame tells Processing it need not keep the previous one in an extra framebuffer layer.
         background(28, 31, 36);
         PGL pgl = beginPGL();
@@ -113,6 +152,7 @@ public final class Viewport extends PApplet {
             f.complete(readPixels(gl, width, height));
         }
         endPGL();
+        window.swapBuffers();
         drawNanos += System.nanoTime() - t0;
         edgesDrawn = renderer.edgesDrawn(s, options);
         started = true;
