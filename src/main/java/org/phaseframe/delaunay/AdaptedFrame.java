@@ -43,6 +43,16 @@ public final class AdaptedFrame {
     private int[] queue = new int[0];
     private boolean[] queued = new boolean[0];
     private final double[] hit = new double[4];
+    /** Edges classified between two checkpoint calls. */
+    public static final int CHECKPOINT_EDGES = 2048;
+    private Runnable checkpoint = () -> {};
+
+    /**
+     * Sets a hook that {@link #build} calls every {@value #CHECKPOINT_EDGES} edges of its boundary
+     * tests (the long part), so that a GUI can answer within a build; null for none. The hook runs on
+     * the building thread and must not touch this frame or its inputs.
+     */
+    public void setCheckpoint(Runnable hook) { checkpoint = hook == null ? () -> {} : hook; }
 
     /**
      * Classifies the edges and tetrahedra of {@code d} (whose edge graph is {@code topo}) against
@@ -75,6 +85,7 @@ public final class AdaptedFrame {
         }
         int[] e = topo.edges();
         for (int k = 0; k < edgeCount; k++) {
+            if (k % CHECKPOINT_EDGES == CHECKPOINT_EDGES - 1) checkpoint.run();
             int i = e[2 * k], j = e[2 * k + 1];
             double out = outsideLength(boundary, p, i, j);
             outside[k] = out;

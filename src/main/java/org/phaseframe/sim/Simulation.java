@@ -58,6 +58,7 @@ public final class Simulation {
     /** Particles of the repulsion loop between two checkpoints. */
     static final int CHECKPOINT_PARTICLES = 256;
     private Runnable checkpoint = NO_CHECKPOINT;
+    private long filterChanges;
 
     private final double[] p1 = new double[3];
     private final double[] p2 = new double[3];
@@ -158,6 +159,7 @@ public final class Simulation {
         allowedCrossing = allowedCrossingLength;
         minRadiusRatio = minRatio;
         frameCurrent = false;
+        filterChanges++;
     }
 
     /** Steps taken so far, in all states. */
@@ -216,7 +218,8 @@ public final class Simulation {
     /**
      * Sets the checkpoint: a hook the stepping thread calls at the start of every step, between the
      * sub-phases of a liquid step (after the Delaunay rebuild, before the Brownian kick and the
-     * integration) and every {@value #CHECKPOINT_PARTICLES} particles of its repulsion loop. A GUI
+     * integration), every {@value #CHECKPOINT_PARTICLES} particles of its repulsion loop, and every
+     * {@value AdaptedFrame#CHECKPOINT_EDGES} edges of {@link #updateFrame}'s boundary tests. A GUI
      * uses it to apply parameter changes within a long step instead of after it. The hook runs on the
      * stepping thread and may call {@link #setGas}, {@link #setLiquid}, {@link #setSolid} and
      * {@link #setFilter} only (a liquid parameter set mid-loop applies to the particles not yet done;
@@ -224,7 +227,10 @@ public final class Simulation {
      * delete particles or change the state. It should be cheap (a volatile read when nothing
      * changed). With no hook (the default, or {@code null}) stepping is unchanged and reproducible.
      */
-    public void setCheckpoint(Runnable hook) { checkpoint = hook == null ? NO_CHECKPOINT : hook; }
+    public void setCheckpoint(Runnable hook) {
+        checkpoint = hook == null ? NO_CHECKPOINT : hook;
+        frame.setCheckpoint(hook);
+    }
 
     /** One step of the current state. */
     public void step() {
@@ -349,8 +355,10 @@ public final class Simulation {
     public boolean updateFrame() {
         if (!updateTopology()) return false;
         if (!frameCurrent) {
+            long filter = filterChanges;
             frame.build(dt, topo, boundary, allowedCrossing, minRadiusRatio, particles.support);
-            frameCurrent = true;
+            // A filter set from the checkpoint during the build leaves this frame stale: the next call rebuilds it.
+            frameCurrent = filter == filterChanges;
         }
         return true;
     }

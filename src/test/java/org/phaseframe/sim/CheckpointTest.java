@@ -97,4 +97,29 @@ class CheckpointTest {
         for (int i = 0; i < a.length; i++) if (a[i] != m[i]) differFromOld++;
         assertTrue(differFromOld > a.length / 2, "most particles feel the stronger force: " + differFromOld + " of " + a.length);
     }
+
+    private static int hiddenEdges(Simulation s) {
+        int h = 0;
+        for (int k = 0; k < s.topology().edgeCount(); k++) if (s.topology().isHidden(k)) h++;
+        return h;
+    }
+
+    @Test
+    void theFrameBuildCallsTheCheckpointAndAFilterSetDuringItIsUsedByTheNextBuild() throws Exception {
+        double allowed = 0.25; // m, about twice the spacing: some boundary-crossing edges become visible
+        Simulation fresh = liquid(8), a = liquid(8);
+        fresh.setFilter(allowed, 0.02);
+        assertTrue(fresh.updateFrame());
+        int[] calls = {0};
+        a.setCheckpoint(() -> {
+            if (++calls[0] == 1) a.setFilter(allowed, 0.02);
+        });
+        assertTrue(a.updateFrame());
+        assertTrue(calls[0] >= a.topology().edgeCount() / org.phaseframe.delaunay.AdaptedFrame.CHECKPOINT_EDGES,
+                calls[0] + " checkpoints for " + a.topology().edgeCount() + " edges");
+        int stale = hiddenEdges(a);
+        assertTrue(a.updateFrame());
+        assertEquals(hiddenEdges(fresh), hiddenEdges(a), "the next build uses the filter set during the previous one");
+        assertTrue(stale > hiddenEdges(a), "the build in progress kept the old filter: " + stale + " hidden, then " + hiddenEdges(a));
+    }
 }
