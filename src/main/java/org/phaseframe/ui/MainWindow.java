@@ -99,6 +99,9 @@ final class MainWindow {
 
     Stage stage() { return stage; }
 
+    /** Where the embedded viewport is on the screen (FX thread; one-window mode). */
+    Bounds viewportOnScreen() { return holder.localToScreen(holder.getBoundsInLocal()); }
+
     /** Longest gap between two JavaFX pulses seen so far (ms): how long the FX thread was ever busy. */
     double maxPulseGapMs() { return maxPulseGapMs; }
 

@@ -25,8 +25,8 @@ import processing.opengl.PJOGL;
  *
  * <p>A frame is drawn only when something it shows changed — a new snapshot, the camera, the view
  * options, the selection, a drag, the window size, a screenshot request — or a second has passed;
- * otherwise the animation tick returns at once and the buffers are not swapped (the window keeps the
- * last frame). On software OpenGL this leaves the cores to the simulation and the panel whenever the
+ * otherwise the animation tick returns at once and JOGL does not swap the buffers after it (the
+ * window keeps the last frame). On software OpenGL this leaves the cores to the simulation and the panel whenever the
  * picture is still. {@link #fps()} counts drawn frames.
  */
 public final class Viewport extends PApplet {
@@ -51,6 +51,7 @@ public final class Viewport extends PApplet {
     private volatile double drawMs;
     private long lastLog = System.nanoTime();
     private volatile boolean started;
+    private volatile long framesDrawn;
     /** Longest time a still picture is left without a redraw (ns): repairs whatever the window system did to it. */
     private static final long REFRESH_NANOS = 1_000_000_000L;
     // what the last drawn frame showed
@@ -82,6 +83,9 @@ public final class Viewport extends PApplet {
     /** Frames per second over the last second. */
     double fps() { return fps; }
 
+    /** Frames drawn since the start (ticks that kept the last frame are not counted). */
+    long framesDrawn() { return framesDrawn; }
+
     /** Edges drawn in the last frame. */
     int edgesDrawn() { return edgesDrawn; }
 
@@ -109,7 +113,6 @@ public final class Viewport extends PApplet {
         surface.setResizable(true);
         // Frames that change nothing are not drawn and not swapped (see the class comment).
         window = (GLWindow) surface.getNative();
-        window.setAutoSwapBufferMode(false);
     }
 
     /** Whether this tick can keep the last frame: nothing it shows changed (call after the camera update). */
@@ -132,7 +135,10 @@ public final class Viewport extends PApplet {
         camera.update(width, height);
         long t0 = System.nanoTime();
         int[] sel = s == null ? null : selection.indices(s.generation(), s.n());
-        if (unchanged(s, sel, t0)) return;
+        boolean keep = unchanged(s, sel, t0);
+        // JOGL swaps after this tick only if it drew (read after draw returns); the window keeps the last frame otherwise.
+        window.setAutoSwapBufferMode(!keep);
+        if (keep) return;
         drawnSnapshot = s;
         System.arraycopy(camera.matrix(), 0, drawnMvp, 0, 16);
         drawnOptions = options.stamp();
@@ -152,7 +158,6 @@ public final class Viewport extends PApplet {
             f.complete(readPixels(gl, width, height));
         }
         endPGL();
-        window.swapBuffers();
         drawNanos += System.nanoTime() - t0;
         edgesDrawn = renderer.edgesDrawn(s, options);
         started = true;
@@ -161,6 +166,7 @@ public final class Viewport extends PApplet {
 
     private void countFrame(Snapshot s) {
         fpsFrames++;
+        framesDrawn++;
         long now = System.nanoTime();
         if (now - fpsWindowStart >= 1_000_000_000L) {
             fps = fpsFrames * 1e9 / (now - fpsWindowStart);

@@ -107,7 +107,7 @@ class UiBenchmark {
         double sum = 0, min = Double.MAX_VALUE, steps = 0;
         int edges = 0, n = 0;
         long r0 = rasteriserTicks();
-        int f0 = w.viewport().frameCount;
+        long f0 = w.viewport().framesDrawn();
         String load0 = String.format(Locale.ROOT, "%.1f", java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage());
         for (int s = 0; s < seconds; s++) {
             Thread.sleep(1000);
@@ -118,7 +118,7 @@ class UiBenchmark {
             edges = Math.max(edges, w.viewport().edgesDrawn());
             n = w.driver().latest().n();
         }
-        int frames = w.viewport().frameCount - f0;
+        long frames = w.viewport().framesDrawn() - f0;
         double rasterMs = frames <= 0 ? Double.NaN : 10.0 * (rasteriserTicks() - r0) / frames;
         return String.format(Locale.ROOT, "%s: %d particles, %d edges drawn, viewport %dx%d: mean %.1f frames/s (lowest 1-s window %.1f), %.1f steps/s, "
                         + "rasteriser CPU %.1f ms per drawn frame (%d frames), load %s",

@@ -125,7 +125,14 @@ class UiSmokeTest {
             if (r > 150 && r > g + 60 && r > b + 60) red++;
         }
         Counts c = new Counts(colours.size(), white, blue, red);
-        System.err.println("screenshot " + name + ": " + c);
+        // What the screen shows, not only what the viewport drew: the embedded window must display it.
+        javafx.geometry.Bounds b = fxGet(() -> w.viewportOnScreen());
+        java.awt.image.BufferedImage screen = new java.awt.Robot().createScreenCapture(new java.awt.Rectangle(
+                (int) b.getMinX() + 2, (int) b.getMinY() + 2, (int) b.getWidth() - 4, (int) b.getHeight() - 4));
+        Set<Integer> onScreen = new HashSet<>();
+        for (int y = 0; y < screen.getHeight(); y += 2) for (int x = 0; x < screen.getWidth(); x += 2) onScreen.add(screen.getRGB(x, y) & 0xF8F8F8);
+        System.err.println("screenshot " + name + ": " + c + ", colours on screen " + onScreen.size());
+        assertTrue(onScreen.size() > 10, "the screen shows the viewport's picture (" + onScreen.size() + " colours in its area)");
         return c;
     }
 }
