@@ -105,6 +105,9 @@ final class MainWindow {
     /** Longest gap between two JavaFX pulses seen so far (ms): how long the FX thread was ever busy. */
     double maxPulseGapMs() { return maxPulseGapMs; }
 
+    /** Starts a new measurement of {@link #maxPulseGapMs} (e.g. after start-up). */
+    void resetMaxPulseGap() { maxPulseGapMs = 0; }
+
     void close() {
         driver.stop();
         if (canvas != null) canvas.destroy();
@@ -174,7 +177,11 @@ final class MainWindow {
     }
 
     private void pulse(long now) {
-        if (lastPulse != 0) maxPulseGapMs = Math.max(maxPulseGapMs, (now - lastPulse) * 1e-6);
+        if (lastPulse != 0) {
+            double gap = (now - lastPulse) * 1e-6;
+            maxPulseGapMs = Math.max(maxPulseGapMs, gap);
+            if (options.logFps() && gap > 1000) System.err.printf(Locale.ROOT, "phaseframe: the FX thread was busy or starved for %.0f ms%n", gap);
+        }
         lastPulse = now;
         if (now - lastStatus < 200_000_000L) return;
         lastStatus = now;

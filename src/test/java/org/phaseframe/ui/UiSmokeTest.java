@@ -37,6 +37,7 @@ class UiSmokeTest {
     @Test
     void gasLiquidSolidFreezeThawAndExport() throws Exception {
         SimDriver d = w.driver();
+        w.resetMaxPulseGap(); // this test's own drive, not the start-up or other tests sharing the window
         shot("start");
 
         fx(() -> w.panel().gas.fire());
