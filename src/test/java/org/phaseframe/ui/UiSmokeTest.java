@@ -38,6 +38,7 @@ class UiSmokeTest {
     void gasLiquidSolidFreezeThawAndExport() throws Exception {
         SimDriver d = w.driver();
         w.resetMaxPulseGap(); // this test's own drive, not the start-up or other tests sharing the window
+        Starvation starved = new Starvation();
         shot("start");
 
         fx(() -> w.panel().gas.fire());
@@ -66,7 +67,9 @@ class UiSmokeTest {
         fx(() -> w.panel().solid.fire());
         await("the solid runs", () -> d.latest().stats().state() == State.SOLID && d.latest().springs().length > 0
                 && d.latest().stats().maxDeflection() > 0, 60);
-        Thread.sleep(1500);
+        // Let the relaxation run on towards the static state: in its first steps a few members carry most of the strain.
+        long solidFrom = d.latest().stats().steps();
+        await("the solid relaxes", () -> d.latest().stats().steps() > solidFrom + 1500, 120);
         Counts solid = shot("solid");
         assertTrue(solid.red > 200, "members in tension are red: " + solid);
         assertTrue(solid.blue > 200, "members in compression are blue: " + solid);
@@ -106,7 +109,39 @@ class UiSmokeTest {
         await("two freeze-thaw iterations", () -> d.latest().stats().freezeThawDone() == 2 && d.latest().stats().freezeThawLeft() == 0, 240);
         Thread.sleep(800);
         shot("freeze-thaw");
-        assertTrue(w.maxPulseGapMs() < 2000, "the FX thread never froze for long: " + w.maxPulseGapMs() + " ms");
+        starved.stop();
+        // A gap the whole process suffered (a shared, overloaded machine) is not the FX thread blocking.
+        assertTrue(w.maxPulseGapMs() < 2000 + starved.worstMs(), "the FX thread never froze for long: " + w.maxPulseGapMs()
+                + " ms (a sleeping thread of this process was late by at most " + starved.worstMs() + " ms)");
+    }
+
+    /** How late a thread of this process that only sleeps 20 ms at a time wakes up: what the machine's load alone costs. */
+    private static final class Starvation implements Runnable {
+        private final Thread thread = new Thread(this, "starvation-probe");
+        private volatile boolean stop;
+        private volatile double worstMs;
+
+        Starvation() {
+            thread.setDaemon(true);
+            thread.start();
+        }
+
+        @Override
+        public void run() {
+            while (!stop) {
+                long t = System.nanoTime();
+                try {
+                    Thread.sleep(20);
+                } catch (InterruptedException e) {
+                    return;
+                }
+                worstMs = Math.max(worstMs, (System.nanoTime() - t) * 1e-6 - 20);
+            }
+        }
+
+        void stop() { stop = true; }
+
+        double worstMs() { return worstMs; }
     }
 
     /** Colour counts of the viewport's pixels. */
