@@ -54,6 +54,13 @@ public final class Simulation {
     private long bounces;
     private double lastMeanStep;
 
+    /** Does nothing: the checkpoint of a simulation nobody steers while it steps. */
+    private static final Runnable NO_CHECKPOINT = () -> {};
+    /** Particles of the repulsion loop between two checkpoints. */
+    static final int CHECKPOINT_PARTICLES = 256;
+    private Runnable checkpoint = NO_CHECKPOINT;
+    private long filterChanges;
+
     private final double[] p1 = new double[3];
     private final double[] p2 = new double[3];
     private final double[] kick = new double[3];
@@ -167,6 +174,7 @@ public final class Simulation {
         allowedCrossing = allowedCrossingLength;
         minRadiusRatio = minRatio;
         frameCurrent = false;
+        filterChanges++;
     }
 
     /** Steps taken so far, in all states. */
@@ -222,8 +230,26 @@ public final class Simulation {
 
     private double liquidTemperature;
 
+    /**
+     * Sets the checkpoint: a hook the stepping thread calls at the start of every step, between the
+     * sub-phases of a liquid step (after the Delaunay rebuild, before the Brownian kick and the
+     * integration), every {@value #CHECKPOINT_PARTICLES} particles of its repulsion loop, and every
+     * {@value AdaptedFrame#CHECKPOINT_EDGES} edges of {@link #updateFrame}'s boundary tests. A GUI
+     * uses it to apply parameter changes within a long step instead of after it. The hook runs on the
+     * stepping thread and may call {@link #setGas}, {@link #setLiquid}, {@link #setSolid} and
+     * {@link #setFilter} only (a liquid parameter set mid-loop applies to the particles not yet done;
+     * a boundary force reduction switched on mid-loop waits for the next step); it must not add or
+     * delete particles or change the state. It should be cheap (a volatile read when nothing
+     * changed). With no hook (the default, or {@code null}) stepping is unchanged and reproducible.
+     */
+    public void setCheckpoint(Runnable hook) {
+        checkpoint = hook == null ? NO_CHECKPOINT : hook;
+        frame.setCheckpoint(hook);
+    }
+
     /** One step of the current state. */
     public void step() {
+        checkpoint.run();
         switch (state) {
             case GAS -> gasStep();
             case LIQUID -> liquidStep();
@@ -345,8 +371,10 @@ public final class Simulation {
     public boolean updateFrame() {
         if (!updateTopology()) return false;
         if (!frameCurrent) {
+            long filter = filterChanges;
             frame.build(dt, topo, boundary, allowedCrossing, minRadiusRatio, particles.support);
-            frameCurrent = true;
+            // A filter set from the checkpoint during the build leaves this frame stale: the next call rebuilds it.
+            frameCurrent = filter == filterChanges;
         }
         return true;
     }
@@ -363,10 +391,12 @@ public final class Simulation {
     private void liquidStep() {
         clearForces();
         if (updateTopology()) {
+            checkpoint.run();
             repulsion();
         } else {
             dtFailures++;
         }
+        checkpoint.run();
         brownian(liquidTemperature);
         liquidTemperature *= liquid.cooling();
         integrate(1 - liquid.damping(), gas.timeStep());
@@ -382,11 +412,12 @@ public final class Simulation {
         double ell = spacing();
         double inv = 1 / ell;
         double dt0 = gas.timeStep();
-        double scale = liquid.forceFactor() * ell / (dt0 * dt0);
-        double cutoff = liquid.cutoff();
-        double extra = liquid.boundaryReduction() - 1;
-        int k = liquid.influenceSteps();
-        var law = liquid.forceLaw();
+        LiquidParameters lp = liquid;
+        double scale = lp.forceFactor() * ell / (dt0 * dt0);
+        double cutoff = lp.cutoff();
+        double extra = lp.boundaryReduction() - 1;
+        int k = lp.influenceSteps();
+        var law = lp.forceLaw();
         double[] ff = p.forceFactor;
         if (extra > 0) refreshSurfaceDistances();
         if (odometer.length < n) {
@@ -414,6 +445,18 @@ public final class Simulation {
         final CrossingCache cache = crossingCache;
         boolean memo = pairMemo && extra > 0 && memoCache == cache && memoN == n;
         for (int i = 0; i < n; i++) {
+            if (i % CHECKPOINT_PARTICLES == CHECKPOINT_PARTICLES - 1) {
+                checkpoint.run();
+                if (liquid != lp) {
+                    // Set by the checkpoint: applies from this particle on (the surface distances exist
+                    // only if the reduction was on; the pair list was built for this step's k).
+                    lp = liquid;
+                    scale = lp.forceFactor() * ell / (dt0 * dt0);
+                    cutoff = lp.cutoff();
+                    extra = extra > 0 ? lp.boundaryReduction() - 1 : 0;
+                    law = lp.forceLaw();
+                }
+            }
             double xi = x[i], yi = y[i], zi = z[i];
             int stamp = 0;
             if (memo) { // where last step's pair (i, j) sits in the copies
