@@ -153,6 +153,97 @@ public final class FrameQuality {
         return 3 * rIn / rCirc;
     }
 
+    /**
+     * Radius ratio ρ of the tetrahedron (a, b, c, d) of {@code xyz} and its gradient with respect to
+     * the position of vertex {@code a}, written to {@code grad} (1/length units). Moving a along the
+     * gradient makes the tetrahedron rounder; the sliver perturbation of Tournois, Srinivasan and
+     * Alliez (2009) uses it as the perturbation direction. With ρ = 3·|6V| / (2S·R) (S the total face
+     * area, R the circumradius): ∇ρ/ρ = ∇(6V)/(6V) − ∇S/S − ∇R/R, where ∇(6V) = −(c−b)×(d−b) for
+     * 6V = (b−a)·((c−a)×(d−a)); ∇S sums, over the three faces (a, u, v) at a, n̂×(v−u)/2 with n̂ the
+     * unit normal of (u−a)×(v−a); and ∇R = λ_a·(a − C)/R, λ_a the barycentric coordinate of the
+     * circumcentre C for a. Returns 0 and a zero gradient for a flat tetrahedron. No allocation.
+     */
+    public static double radiusRatioGradient(double[] xyz, int a, int b, int c, int d, double[] grad) {
+        double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
+        double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
+        double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
+        double wx = xyz[3 * d] - ax, wy = xyz[3 * d + 1] - ay, wz = xyz[3 * d + 2] - az;
+        double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
+        double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
+        double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
+        double six = ux * vwx + uy * vwy + uz * vwz;
+        grad[0] = grad[1] = grad[2] = 0;
+        if (six == 0) return 0;
+        // faces at a: abc (u, v), abd (u, w), acd (v, w); bcd opposite a
+        double px = vx - ux, py = vy - uy, pz = vz - uz; // c − b
+        double qx = wx - ux, qy = wy - uy, qz = wz - uz; // d − b
+        double bx = py * qz - pz * qy, by = pz * qx - px * qz, bz = px * qy - py * qx; // (c−b)×(d−b)
+        double nUV = Math.sqrt(uvx * uvx + uvy * uvy + uvz * uvz);
+        double nUW = Math.sqrt(wux * wux + wuy * wuy + wuz * wuz);
+        double nVW = Math.sqrt(vwx * vwx + vwy * vwy + vwz * vwz);
+        double nBCD = Math.sqrt(bx * bx + by * by + bz * bz);
+        double area = 0.5 * (nUV + nUW + nVW + nBCD);
+        // circumcentre offset o = C − a and circumradius
+        double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
+        double ox = (uu * vwx + vv * wux + ww * uvx) / (2 * six);
+        double oy = (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
+        double oz = (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
+        double r = Math.sqrt(ox * ox + oy * oy + oz * oz);
+        double rho = 3 * Math.abs(six) / (2 * area * r);
+        // λ_a = 6V(C, b, c, d) / 6V(a, b, c, d) = 1 − (o·((c−b)×(d−b)) ... written directly:
+        // 6V(C,b,c,d) = (b−C)·((c−C)×(d−C)) = (u−o)·((v−o)×(w−o))
+        double sx = ux - ox, sy = uy - oy, sz = uz - oz;
+        double tx = vx - ox, ty = vy - oy, tz = vz - oz;
+        double ex = wx - ox, ey = wy - oy, ez = wz - oz;
+        double lambda = (sx * (ty * ez - tz * ey) + sy * (tz * ex - tx * ez) + sz * (tx * ey - ty * ex)) / six;
+        // ∇six = −(c−b)×(d−b); ∇R = −λ o / R
+        double gsx = -bx, gsy = -by, gsz = -bz;
+        double grx = -lambda * ox / r, gry = -lambda * oy / r, grz = -lambda * oz / r;
+        // ∇S: n̂ × (v − u) / 2 for faces (a, u, v)
+        double gax = 0, gay = 0, gaz = 0;
+        if (nUV > 0) { // face a, b, c: n = u×v, edge c − b
+            gax += (uvy * pz - uvz * py) / (2 * nUV);
+            gay += (uvz * px - uvx * pz) / (2 * nUV);
+            gaz += (uvx * py - uvy * px) / (2 * nUV);
+        }
+        if (nUW > 0) { // face a, d, b: n = w×u, edge b − d = −q
+            gax += (wuy * -qz - wuz * -qy) / (2 * nUW);
+            gay += (wuz * -qx - wux * -qz) / (2 * nUW);
+            gaz += (wux * -qy - wuy * -qx) / (2 * nUW);
+        }
+        if (nVW > 0) { // face a, c, d: n = v×w, edge d − c = q − p
+            double fx = qx - px, fy = qy - py, fz = qz - pz;
+            gax += (vwy * fz - vwz * fy) / (2 * nVW);
+            gay += (vwz * fx - vwx * fz) / (2 * nVW);
+            gaz += (vwx * fy - vwy * fx) / (2 * nVW);
+        }
+        grad[0] = rho * (gsx / six - gax / area - grx / r);
+        grad[1] = rho * (gsy / six - gay / area - gry / r);
+        grad[2] = rho * (gsz / six - gaz / area - grz / r);
+        return rho;
+    }
+
+    /**
+     * Circumcentre of the tetrahedron (a, b, c, d) of {@code xyz} into {@code out}; returns 6 times
+     * its signed volume, (b−a)·((c−a)×(d−a)) (0 for a flat one, when {@code out} is left unset).
+     */
+    public static double circumcentre(double[] xyz, int a, int b, int c, int d, double[] out) {
+        double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
+        double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
+        double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
+        double wx = xyz[3 * d] - ax, wy = xyz[3 * d + 1] - ay, wz = xyz[3 * d + 2] - az;
+        double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
+        double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
+        double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
+        double six = ux * vwx + uy * vwy + uz * vwz;
+        if (six == 0) return 0;
+        double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
+        out[0] = ax + (uu * vwx + vv * wux + ww * uvx) / (2 * six);
+        out[1] = ay + (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
+        out[2] = az + (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
+        return six;
+    }
+
     private static double length(double[] xyz, int i, int j) {
         double dx = xyz[3 * i] - xyz[3 * j], dy = xyz[3 * i + 1] - xyz[3 * j + 1], dz = xyz[3 * i + 2] - xyz[3 * j + 2];
         return Math.sqrt(dx * dx + dy * dy + dz * dz);

@@ -71,4 +71,68 @@ class FrameQualityTest {
         assertEquals(0, hidden.edges());
         assertEquals(0, hidden.maxValence());
     }
+
+    /** Relative agreement asked of the analytic gradient against central differences. */
+    private static final double GRADIENT_TOL = 1e-6;
+
+    @Test
+    void radiusRatioGradientMatchesFiniteDifferences() {
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(42);
+        double[] grad = new double[3];
+        int checked = 0;
+        for (int trial = 0; trial < 200; trial++) {
+            double[] p = new double[12];
+            for (int k = 0; k < 12; k++) p[k] = rng.nextDouble(-1, 1);
+            // every third trial a near-sliver: four points close to a circle in the plane z = 0
+            if (trial % 3 == 0) {
+                for (int v = 0; v < 4; v++) {
+                    double t = v * Math.PI / 2 + rng.nextDouble(-0.3, 0.3);
+                    p[3 * v] = Math.cos(t);
+                    p[3 * v + 1] = Math.sin(t);
+                    p[3 * v + 2] = rng.nextDouble(-0.05, 0.05);
+                }
+            }
+            double rho = FrameQuality.radiusRatioGradient(p, 0, 1, 2, 3, grad);
+            if (rho < 1e-3) continue;
+            assertEquals(FrameQuality.radiusRatio(p, 0, 1, 2, 3), rho, TOL);
+            double norm = Math.sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
+            for (int k = 0; k < 3; k++) {
+                double h = 1e-6;
+                double keep = p[k];
+                p[k] = keep + h;
+                double up = FrameQuality.radiusRatio(p, 0, 1, 2, 3);
+                p[k] = keep - h;
+                double down = FrameQuality.radiusRatio(p, 0, 1, 2, 3);
+                p[k] = keep;
+                double fd = (up - down) / (2 * h);
+                assertEquals(fd, grad[k], GRADIENT_TOL * Math.max(1, norm), "trial " + trial + " component " + k);
+            }
+            checked++;
+        }
+        assertTrue(checked > 150, "checked " + checked);
+    }
+
+    @Test
+    void radiusRatioGradientVanishesAtTheRegularTetrahedronAndPointsAwayFromFlat() {
+        double[] grad = new double[3];
+        FrameQuality.radiusRatioGradient(REGULAR, 0, 1, 2, 3, grad);
+        for (double g : grad) assertEquals(0, g, 1e-9);
+        // apex just above the base plane z = 0: the gradient lifts it
+        double[] flat = {0, 0, 0.05, 1, 0, 0, -0.5, 0.8, 0, -0.5, -0.8, 0};
+        FrameQuality.radiusRatioGradient(flat, 0, 1, 2, 3, grad);
+        assertTrue(grad[2] > 0, "gradient " + grad[2]);
+    }
+
+    @Test
+    void circumcentreIsEquidistant() {
+        double[] p = {0.1, 0.2, -0.3, 1.1, 0.1, 0.0, 0.2, 0.9, 0.3, 0.3, 0.1, 1.2};
+        double[] c = new double[3];
+        double six = FrameQuality.circumcentre(p, 0, 1, 2, 3, c);
+        assertTrue(six != 0);
+        double r0 = Math.sqrt(Math.pow(c[0] - p[0], 2) + Math.pow(c[1] - p[1], 2) + Math.pow(c[2] - p[2], 2));
+        for (int v = 1; v < 4; v++) {
+            double r = Math.sqrt(Math.pow(c[0] - p[3 * v], 2) + Math.pow(c[1] - p[3 * v + 1], 2) + Math.pow(c[2] - p[3 * v + 2], 2));
+            assertEquals(r0, r, TOL);
+        }
+    }
 }
