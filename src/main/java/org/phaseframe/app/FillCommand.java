@@ -23,6 +23,7 @@ import org.phaseframe.io.StructureJson;
 import org.phaseframe.io.VolumeLoader;
 import org.phaseframe.mesh.Mesh;
 import org.phaseframe.sim.Emitter;
+import org.phaseframe.sim.FrameOptimiser;
 import org.phaseframe.sim.FreezeThaw;
 import org.phaseframe.sim.GasParameters;
 import org.phaseframe.sim.LiquidParameters;
@@ -44,7 +45,9 @@ import org.phaseframe.structure.LoadCase;
  *
  * <p>Loads and checks the volume (the mesh doctor; {@code --repair} applies its repairs), places
  * fixed particles, emits the particles, runs the gas for {@code --gas-steps}, the liquid until it
- * settles (at most {@code --liquid-steps}), and the solid until it settles (at most
+ * settles (at most {@code --liquid-steps}), optimises the settled liquid's frame ({@link FrameOptimiser}:
+ * {@code --smoothing-passes} ODT passes, {@code --sliver-rounds} sliver-perturbation rounds; 0 turns
+ * either off; in freeze-thaw iterations only the perturbation), and the solid until it settles (at most
  * {@code --solid-steps}), with {@code --freeze-thaw N} iterations in between. Escapes are counted on
  * the frame's positions with an independent containment test. Writes {@code DIR/report.json},
  * {@code DIR/particles.csv} and {@code DIR/frame.json}. Every argument and input is checked before
@@ -64,7 +67,8 @@ final class FillCommand implements Main.Command {
     static final Set<String> VALUED = Set.of("particles", "seed", "gas-steps", "temperature", "damping", "emitter", "out",
             "liquid-steps", "solid-steps", "force-law", "influence-steps", "force-factor", "boundary-reduction",
             "allowed-crossing-length", "min-radius-ratio", "fix-mesh-vertices", "supports", "supports-mode", "freeze-thaw",
-            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto", "save-session");
+            "force-factor-power", "section", "formats", "stiffness", "gravity", "supports-auto", "save-session",
+            "smoothing-passes", "sliver-rounds");
     static final Set<String> FLAGS = Set.of("repair");
 
     /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
@@ -99,6 +103,9 @@ final class FillCommand implements Main.Command {
         } catch (IllegalArgumentException e) {
             throw new BadInputException(e.getMessage());
         }
+        FrameOptimiser.Parameters optimise = FrameOptimiser.Parameters.defaults();
+        optimise = optimise.withSmoothingPasses((int) a.integer("smoothing-passes", optimise.smoothingPasses(), 0, 1_000_000));
+        optimise = optimise.withPerturbationRounds((int) a.integer("sliver-rounds", optimise.perturbationRounds(), 0, 1_000_000));
         double allowed = a.real("allowed-crossing-length", 0, 0, Double.MAX_VALUE);
         double minRatio = a.real("min-radius-ratio", DEFAULT_MIN_RATIO, 0, 1.0 / 3);
         double power = a.real("force-factor-power", 4, Double.MIN_VALUE, 100);
@@ -186,6 +193,14 @@ final class FillCommand implements Main.Command {
         }
         boolean liquidSettled = sim.settled();
         long t3 = System.nanoTime();
+        // The liquid's last phase: ODT smoothing and sliver perturbation of the settled particles.
+        FrameOptimiser.Result optimised = null;
+        if (liquidSteps > 0 && sim.state() == State.LIQUID) {
+            ProgressPrinter op = new ProgressPrinter(err, "fill: frame optimisation pass");
+            optimised = new FrameOptimiser(optimise).run(sim, op);
+            op.done();
+        }
+        long t3b = System.nanoTime();
         // Without supports given, the frame stands on the nodes at the bottom of the volume (within half
         // a spacing of the lowest particle), re-selected before every freeze.
         boolean autoSupports = particles.supportCount() == 0 && supportsAuto.equals("bottom");
@@ -196,7 +211,10 @@ final class FillCommand implements Main.Command {
         double maxDeflection = Double.NaN, sumDeflection = Double.NaN;
         if (freezeThaw > 0) {
             if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
+            // In freeze-thaw the density is graded on purpose; ODT smoothing (uniform density) would even it
+            // out again, so each iteration's liquid only has its slivers perturbed away.
             iterations = FreezeThaw.run(sim, freezeThaw, Math.max(1, liquidSteps), Math.max(1, solidSteps), power, selector,
+                    new FrameOptimiser(optimise.withSmoothingPasses(0)),
                     new ProgressPrinter(err, "fill: freeze-thaw iteration"));
         } else if (solidSteps > 0) {
             if (selector != null) selector.select(particles);
@@ -320,6 +338,16 @@ final class FillCommand implements Main.Command {
         lq.put("spacing", sim.spacing());
         lq.put("allowedCrossingLength", allowed);
         lq.put("minRadiusRatio", minRatio);
+        Map<String, Object> opt = new LinkedHashMap<>();
+        opt.put("smoothingPasses", optimised == null ? 0 : optimised.smoothingPasses());
+        opt.put("smoothingLastMeanMove", optimised == null ? Double.NaN : optimised.lastMeanMove());
+        opt.put("perturbationRounds", optimised == null ? 0 : optimised.perturbationRounds());
+        opt.put("perturbationsKept", optimised == null ? 0 : optimised.movesKept());
+        opt.put("perturbationsUndone", optimised == null ? 0 : optimised.movesUndone());
+        opt.put("sliverRadiusRatio", optimise.sliverRadiusRatio());
+        opt.put("sliversBeforePerturbation", optimised == null ? 0 : optimised.sliversBefore());
+        opt.put("sliversAfterPerturbation", optimised == null ? 0 : optimised.sliversAfter());
+        lq.put("optimiser", opt);
         report.put("liquid", lq);
         Map<String, Object> so = new LinkedHashMap<>();
         so.put("steps", solidRun);
@@ -346,7 +374,8 @@ final class FillCommand implements Main.Command {
         timings.put("loadSeconds", (t1 - t0) * 1e-9);
         timings.put("gasSeconds", (t2 - t1) * 1e-9);
         timings.put("liquidSeconds", (t3 - t2) * 1e-9);
-        timings.put("solidSeconds", (t4 - t3) * 1e-9);
+        timings.put("optimiserSeconds", (t3b - t3) * 1e-9);
+        timings.put("solidSeconds", (t4 - t3b) * 1e-9);
         timings.put("checkSeconds", (t5 - t4) * 1e-9);
         timings.put("totalSeconds", (System.nanoTime() - t0) * 1e-9);
         report.put("timings", timings);

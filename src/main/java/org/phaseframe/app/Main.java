@@ -75,6 +75,8 @@ public final class Main {
                         --supports FILE.obj  --supports-mode liquid|both  --supports-auto bottom|none
                         --freeze-thaw N  --force-factor-power P  --section "CHS 88.9x5.0"
                         --stiffness EA (N)  --gravity g (m/s²)  --formats json,...  --repair
+                        --smoothing-passes N (ODT smoothing of the settled liquid, 0 = off; 40)
+                        --sliver-rounds N (sliver perturbation rounds, 0 = off; 200)
                         --save-session FILE  (the session at the end: after the solid has
                         thawed back to its frozen geometry, i.e. in the liquid state)
                   phaseframe run SCENARIO.json [--out DIR]

@@ -224,6 +224,40 @@ public final class FrameQuality {
     }
 
     /**
+     * Circumradius R of the tetrahedron (a, b, c, d) of {@code xyz} and its gradient with respect to
+     * the position of vertex {@code a}, written to {@code grad}: ∇R = λ_a·(a − C)/R, with C the
+     * circumcentre and λ_a its barycentric coordinate for a (from R² = |C − p_k|² for all four
+     * vertices). Moving a along it grows the circumsphere until it takes in a neighbouring point, which
+     * removes a sliver from a Delaunay tetrahedralisation (Tournois, Srinivasan and Alliez 2009).
+     * Returns +∞ and a zero gradient for a flat tetrahedron. No allocation.
+     */
+    public static double circumradiusGradient(double[] xyz, int a, int b, int c, int d, double[] grad) {
+        double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
+        double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
+        double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
+        double wx = xyz[3 * d] - ax, wy = xyz[3 * d + 1] - ay, wz = xyz[3 * d + 2] - az;
+        double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
+        double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
+        double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
+        double six = ux * vwx + uy * vwy + uz * vwz;
+        grad[0] = grad[1] = grad[2] = 0;
+        if (six == 0) return Double.POSITIVE_INFINITY;
+        double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
+        double ox = (uu * vwx + vv * wux + ww * uvx) / (2 * six);
+        double oy = (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
+        double oz = (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
+        double r = Math.sqrt(ox * ox + oy * oy + oz * oz);
+        double sx = ux - ox, sy = uy - oy, sz = uz - oz;
+        double tx = vx - ox, ty = vy - oy, tz = vz - oz;
+        double ex = wx - ox, ey = wy - oy, ez = wz - oz;
+        double lambda = (sx * (ty * ez - tz * ey) + sy * (tz * ex - tx * ez) + sz * (tx * ey - ty * ex)) / six;
+        grad[0] = -lambda * ox / r;
+        grad[1] = -lambda * oy / r;
+        grad[2] = -lambda * oz / r;
+        return r;
+    }
+
+    /**
      * Circumcentre of the tetrahedron (a, b, c, d) of {@code xyz} into {@code out}; returns 6 times
      * its signed volume, (b−a)·((c−a)×(d−a)) (0 for a flat one, when {@code out} is left unset).
      */

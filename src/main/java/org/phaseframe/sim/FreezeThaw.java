@@ -78,10 +78,21 @@ public final class FreezeThaw {
      */
     public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
                                       SupportSelector supports, Progress progress) {
+        return run(sim, iterations, liquidSteps, solidSteps, forceFactorPower, supports, null, progress);
+    }
+
+    /**
+     * As {@link #run(Simulation, int, long, long, double, SupportSelector, Progress)}, with
+     * {@code optimiser} (may be null) run on every settled liquid before the supports are selected and
+     * the liquid freezes, so every frozen frame is free of its slivers.
+     */
+    public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
+                                      SupportSelector supports, FrameOptimiser optimiser, Progress progress) {
         List<Iteration> out = new ArrayList<>();
         for (int it = 1; it <= iterations; it++) {
             if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
             long ls = sim.runUntilSettled(liquidSteps, Progress.NONE);
+            if (optimiser != null) optimiser.run(sim, Progress.NONE);
             if (supports != null) supports.select(sim.particles());
             sim.freeze();
             long ss = sim.runUntilSettled(solidSteps, Progress.NONE);

@@ -113,6 +113,35 @@ class FrameQualityTest {
     }
 
     @Test
+    void circumradiusGradientMatchesFiniteDifferences() {
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(43);
+        double[] grad = new double[3], c = new double[3];
+        int checked = 0;
+        for (int trial = 0; trial < 200; trial++) {
+            double[] p = new double[12];
+            for (int k = 0; k < 12; k++) p[k] = rng.nextDouble(-1, 1);
+            if (FrameQuality.radiusRatio(p, 0, 1, 2, 3) < 1e-2) continue;
+            double r = FrameQuality.circumradiusGradient(p, 0, 1, 2, 3, grad);
+            FrameQuality.circumcentre(p, 0, 1, 2, 3, c);
+            assertEquals(Math.sqrt(Math.pow(c[0] - p[0], 2) + Math.pow(c[1] - p[1], 2) + Math.pow(c[2] - p[2], 2)), r, 1e-9 * r);
+            for (int k = 0; k < 3; k++) {
+                double h = 1e-6 * r;
+                double keep = p[k];
+                p[k] = keep + h;
+                FrameQuality.circumcentre(p, 0, 1, 2, 3, c);
+                double up = Math.sqrt(Math.pow(c[0] - p[3], 2) + Math.pow(c[1] - p[4], 2) + Math.pow(c[2] - p[5], 2));
+                p[k] = keep - h;
+                FrameQuality.circumcentre(p, 0, 1, 2, 3, c);
+                double down = Math.sqrt(Math.pow(c[0] - p[3], 2) + Math.pow(c[1] - p[4], 2) + Math.pow(c[2] - p[5], 2));
+                p[k] = keep;
+                assertEquals((up - down) / (2 * h), grad[k], GRADIENT_TOL * Math.max(1, Math.abs(grad[k])), "trial " + trial + " component " + k);
+            }
+            checked++;
+        }
+        assertTrue(checked > 100, "checked " + checked);
+    }
+
+    @Test
     void radiusRatioGradientVanishesAtTheRegularTetrahedronAndPointsAwayFromFlat() {
         double[] grad = new double[3];
         FrameQuality.radiusRatioGradient(REGULAR, 0, 1, 2, 3, grad);
