@@ -47,7 +47,8 @@ import org.phaseframe.structure.LoadCase;
  * fixed particles, emits the particles, runs the gas for {@code --gas-steps}, the liquid until it
  * settles (at most {@code --liquid-steps}), optimises the settled liquid's frame ({@link FrameOptimiser}:
  * {@code --smoothing-passes} ODT passes, {@code --sliver-rounds} sliver-perturbation rounds; 0 turns
- * either off; in freeze-thaw iterations only the perturbation), and the solid until it settles (at most
+ * either off; in freeze-thaw iterations only the perturbation, since ODT smoothing would even out the
+ * density that freeze-thaw grades), and the solid until it settles (at most
  * {@code --solid-steps}), with {@code --freeze-thaw N} iterations in between. Escapes are counted on
  * the frame's positions with an independent containment test. Writes {@code DIR/report.json},
  * {@code DIR/particles.csv} and {@code DIR/frame.json}. Every argument and input is checked before
@@ -193,9 +194,10 @@ final class FillCommand implements Main.Command {
         }
         boolean liquidSettled = sim.settled();
         long t3 = System.nanoTime();
-        // The liquid's last phase: ODT smoothing and sliver perturbation of the settled particles.
+        // The liquid's last phase: ODT smoothing and sliver perturbation of the settled particles (with
+        // freeze-thaw, every iteration's liquid is settled anew and optimised there instead).
         FrameOptimiser.Result optimised = null;
-        if (liquidSteps > 0 && sim.state() == State.LIQUID) {
+        if (liquidSteps > 0 && freezeThaw == 0 && sim.state() == State.LIQUID) {
             ProgressPrinter op = new ProgressPrinter(err, "fill: frame optimisation pass");
             optimised = new FrameOptimiser(optimise).run(sim, op);
             op.done();
