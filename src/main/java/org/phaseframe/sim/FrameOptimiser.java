@@ -89,7 +89,17 @@ public final class FrameOptimiser {
         public Parameters withSliverRadiusRatio(double r) { return new Parameters(smoothingPasses, smoothingTolerance, perturbationRounds, r); }
     }
 
-    /** What a run did. */
+    /**
+     * What a run did.
+     *
+     * @param smoothingPasses    ODT passes run
+     * @param lastMeanMove       mean move of the interior particles in the last pass (m); NaN without smoothing
+     * @param perturbationRounds perturbation rounds run (the last one may have found no sliver)
+     * @param movesKept          perturbations kept
+     * @param movesUndone        perturbations undone because they did not improve
+     * @param sliversBefore      frame tetrahedra with ρ below the sliver bound before the perturbation
+     * @param sliversAfter       the same, at the end
+     */
     public record Result(int smoothingPasses, double lastMeanMove, int perturbationRounds, int movesKept, int movesUndone,
                          int sliversBefore, int sliversAfter) {}
 
@@ -325,7 +335,9 @@ public final class FrameOptimiser {
         int undone = 0;
         for (int k = 0; k < movedCount; k++) {
             // kept if the vertex's own tetrahedra got better and no worse one appeared around it
-            if (minRho[moved[k]] > movedScore[2 * k + 1] && neighbourhoodMinimum(after, moved[k]) >= movedScore[2 * k]) continue;
+            // (and still a vertex of the frame: a move that peels all its tetrahedra off is undone)
+            double own = minRho[moved[k]];
+            if (own < Double.POSITIVE_INFINITY && own > movedScore[2 * k + 1] && neighbourhoodMinimum(after, moved[k]) >= movedScore[2 * k]) continue;
             undo(part, k);
             undone++;
         }
