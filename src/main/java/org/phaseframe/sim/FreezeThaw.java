@@ -101,7 +101,7 @@ public final class FreezeThaw {
      */
     public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
                                       SupportSelector supports, Progress progress) {
-        return run(sim, iterations, liquidSteps, solidSteps, forceFactorPower, supports, StrainSource.SPRINGS, progress);
+        return run(sim, iterations, liquidSteps, solidSteps, forceFactorPower, supports, StrainSource.SPRINGS, null, progress);
     }
 
     /**
@@ -112,11 +112,22 @@ public final class FreezeThaw {
      */
     public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
                                       SupportSelector supports, StrainSource strains, Progress progress) {
+        return run(sim, iterations, liquidSteps, solidSteps, forceFactorPower, supports, strains, null, progress);
+    }
+
+    /**
+     * As {@link #run(Simulation, int, long, long, double, SupportSelector, StrainSource, Progress)},
+     * with {@code optimiser} (may be null) run on every settled liquid before the supports are
+     * selected and the liquid freezes, so every frozen frame is free of its slivers.
+     */
+    public static List<Iteration> run(Simulation sim, int iterations, long liquidSteps, long solidSteps, double forceFactorPower,
+                                      SupportSelector supports, StrainSource strains, FrameOptimiser optimiser, Progress progress) {
         if (!(forceFactorPower > 0) || !Double.isFinite(forceFactorPower)) throw new IllegalArgumentException("forceFactorPower must be positive, got " + forceFactorPower);
         List<Iteration> out = new ArrayList<>();
         for (int it = 1; it <= iterations; it++) {
             if (sim.state() != State.LIQUID) sim.setState(State.LIQUID);
             long ls = sim.runUntilSettled(liquidSteps, Progress.NONE);
+            if (optimiser != null) optimiser.run(sim, Progress.NONE);
             if (supports != null) supports.select(sim.particles());
             sim.freeze();
             long ss = sim.runUntilSettled(solidSteps, Progress.NONE);
