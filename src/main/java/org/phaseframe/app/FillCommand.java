@@ -80,6 +80,10 @@ final class FillCommand implements Main.Command {
     static final Set<String> FLAGS = Set.of("repair", "size");
 
     /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
+    /** Mechanism removal: factorisations at most, and the largest share of the nodes it may remove. */
+    static final int MECHANISM_ROUNDS = 20;
+    static final double MECHANISM_SHARE = 0.02;
+
     static final long DEFAULT_GAS_STEPS = 3000, DEFAULT_LIQUID_STEPS = 1000, DEFAULT_SOLID_STEPS = 20_000;
 
     @Override
@@ -181,6 +185,7 @@ final class FillCommand implements Main.Command {
         // The frame as designed: the support regions (with --support-radius), and, when it is sized or
         // drives the freeze-thaw, without the weak nodes a designer would not accept as joints.
         boolean design = size || strainFrom.equals("analysis");
+        int[] mechanismNodes = {0};
         java.util.function.UnaryOperator<Frame> supportRule = f -> {
             Frame g = f;
             if (!Double.isNaN(supportRadius)) {
@@ -188,12 +193,22 @@ final class FillCommand implements Main.Command {
                 for (int i = 0; i < f.nodeCount(); i++) for (int ax = 0; ax < 3; ax++) s[3 * i + ax] |= f.supported(i, ax);
                 g = f.withSupports(s);
             }
-            if (!design) return g;
             try {
-                return org.phaseframe.structure.WeakNodes.prune(g, org.phaseframe.structure.WeakNodes.DEFAULT_MIN_BRACING).frame();
+                if (design) g = org.phaseframe.structure.WeakNodes.prune(g, org.phaseframe.structure.WeakNodes.DEFAULT_MIN_BRACING).frame();
+                // A few generated nodes can be hinged to the rest (a mechanism no node shows by itself):
+                // they are no joints, so they leave the frame (reported), unless the mechanism is large.
+                mechanismNodes[0] = 0;
+                if (g.hasSupports()) {
+                    var stable = org.phaseframe.structure.WeakNodes.removeMechanisms(g, MECHANISM_ROUNDS, MECHANISM_SHARE);
+                    mechanismNodes[0] = stable.removedNodeIds().length;
+                    g = stable.frame();
+                }
             } catch (InvalidFrameException e) {
                 throw new IllegalArgumentException("removing weak nodes left no frame: " + e.problems().get(0), e);
+            } catch (org.phaseframe.structure.UnstableFrameException e) {
+                // left as it is: the analysis below reports the mechanism by node
             }
+            return g;
         };
         long t1 = System.nanoTime();
 
@@ -375,13 +390,15 @@ final class FillCommand implements Main.Command {
         report.put("facesHitFraction", sim.facesHitFraction());
         Map<String, Object> fr = new LinkedHashMap<>();
         fr.put("nodes", frame.nodeCount());
-        fr.put("members", sim.frame().memberCount());
-        fr.put("hiddenMembers", sim.frame().hiddenMemberCount());
+        int visibleMembers = ExampleCommand.visibleMembers(frame);
+        fr.put("members", visibleMembers);
+        fr.put("hiddenMembers", frame.memberCount() - visibleMembers);
         fr.put("tetrahedra", sim.frame().keptCount());
         fr.put("delaunayTetrahedra", sim.delaunay().tetrahedronCount());
         fr.put("hullFaces", frame.faceCount());
         fr.put("prunedLooseNodes", sim.frame().prunedNodeCount());
-        fr.put("removedWeakNodes", assembledNodes - frame.nodeCount());
+        fr.put("removedWeakNodes", assembledNodes - frame.nodeCount() - mechanismNodes[0]);
+        fr.put("removedMechanismNodes", mechanismNodes[0]);
         fr.put("section", section.designation());
         fr.put("massKg", frame.mass());
         report.put("frame", fr);
@@ -493,7 +510,7 @@ final class FillCommand implements Main.Command {
         if (sessionFile != null) {
             SessionFile.save(sessionFile, new Session(volumeFile.getFileName().toString(), mesh.xyz(), mesh.triangles(), seed, sim));
         }
-        out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + sim.frame().memberCount()
+        out.println("particles=" + particles.size() + " nodes=" + frame.nodeCount() + " members=" + ExampleCommand.visibleMembers(frame)
                 + " escaped=" + escaped + " membersOutside=" + outside + " eg=" + String.format("%.4f", q.equilateralFitness())
                 + (sized != null ? String.format(java.util.Locale.ROOT, " mass=%.6g kg maxDeflection=%.4g m", sized.mass(), sized.maxDeflection()) : "")
                 + " out=" + outDir);

@@ -96,6 +96,66 @@ public final class WeakNodes {
             if (!any) break;
         }
         if (removed.isEmpty()) return new Pruned(frame, new int[0]);
+        return new Pruned(without(frame, alive), ids(removed));
+    }
+
+    /**
+     * Removes the nodes that make the frame a mechanism, round by round: each round factorises the
+     * stiffness ({@link Analysis}, which runs {@link StabilityCheck} and the pivot test of {@link
+     * SparseCholesky}) and removes the nodes it reports, with their members; a removal can leave a
+     * neighbour loose or flat, which the next round finds. Meant for generated frames, where a few
+     * particles end up hinged to the rest (for example a cluster held across a concave boundary whose
+     * members the adapted Delaunay hid); a frame whose mechanism involves more than {@code
+     * maxRemovedFraction} of its nodes (missing supports, say) is left to the caller.
+     *
+     * @param maxRounds          factorisations at most (≥ 1)
+     * @param maxRemovedFraction largest share of the nodes that may be removed, in (0, 1)
+     * @return the stable frame and the ids of the nodes removed (in removal order); the frame itself
+     *         when it is stable
+     * @throws UnstableFrameException when the frame is still unstable after {@code maxRounds}, or
+     *                                removing the reported nodes would exceed the share (the last report)
+     * @throws InvalidFrameException  when nothing supported is left
+     */
+    public static Pruned removeMechanisms(Frame frame, int maxRounds, double maxRemovedFraction)
+            throws UnstableFrameException, InvalidFrameException {
+        if (maxRounds < 1) throw new IllegalArgumentException("maxRounds must be at least 1, got " + maxRounds);
+        if (!(maxRemovedFraction > 0 && maxRemovedFraction < 1)) throw new IllegalArgumentException("maxRemovedFraction must be in (0, 1), got " + maxRemovedFraction);
+        int limit = (int) Math.floor(maxRemovedFraction * frame.nodeCount());
+        List<Integer> removed = new ArrayList<>();
+        Frame f = frame;
+        for (int round = 1; ; round++) {
+            try {
+                StiffnessSystem system = new Analysis(f, 1).system();
+                system.assemble(f.areas());
+                system.factor();
+                return new Pruned(f, ids(removed));
+            } catch (UnstableFrameException e) {
+                int[] bad = e.nodeIds();
+                if (round >= maxRounds || removed.size() + bad.length > limit) throw e;
+                java.util.Map<Integer, Integer> index = new java.util.HashMap<>();
+                for (int i = 0; i < f.nodeCount(); i++) index.put(f.nodeId(i), i);
+                boolean[] alive = new boolean[f.nodeCount()];
+                java.util.Arrays.fill(alive, true);
+                for (int id : bad) {
+                    Integer i = index.get(id);
+                    if (i == null) throw e; // a report about a node the frame does not have: leave it to the caller
+                    alive[i] = false;
+                    removed.add(id);
+                }
+                f = without(f, alive);
+            }
+        }
+    }
+
+    private static int[] ids(List<Integer> list) {
+        int[] ids = new int[list.size()];
+        for (int k = 0; k < ids.length; k++) ids[k] = list.get(k);
+        return ids;
+    }
+
+    /** The frame with only the {@code alive} nodes, the members between them and the faces on them. */
+    private static Frame without(Frame frame, boolean[] alive) throws InvalidFrameException {
+        int n = frame.nodeCount();
         Frame.Builder bld = Frame.builder(frame.material());
         int[] index = new int[n];
         for (int i = 0; i < n; i++) {
@@ -112,8 +172,6 @@ public final class WeakNodes {
             int a = frame.faceNode(f, 0), c = frame.faceNode(f, 1), d = frame.faceNode(f, 2);
             if (alive[a] && alive[c] && alive[d]) bld.face(frame.faceId(f), index[a], index[c], index[d]);
         }
-        int[] ids = new int[removed.size()];
-        for (int k = 0; k < ids.length; k++) ids[k] = removed.get(k);
-        return new Pruned(bld.build(), ids);
+        return bld.build();
     }
 }

@@ -47,6 +47,15 @@ class FillCommandTest {
         double hit = rep.get("facesHitFraction").asDouble();
         assertTrue(hit > 0.5 && hit <= 1, "faces hit " + hit);
         assertTrue(rep.at("/timings/totalSeconds").asDouble() > 0);
+        // The frame written is a structure (mechanism nodes removed and counted) and the report counts it.
+        assertTrue(rep.at("/analysis/stable").asBoolean(), rep.at("/analysis").toString());
+        JsonNode written = Json.mapper().readTree(out.resolve("frame.json").toFile());
+        assertEquals(written.get("nodes").size(), rep.at("/frame/nodes").asInt());
+        int visible = 0;
+        for (JsonNode m : written.get("members")) if (!m.get("hidden").asBoolean()) visible++;
+        assertEquals(visible, rep.at("/frame/members").asInt());
+        assertEquals(written.get("members").size() - visible, rep.at("/frame/hiddenMembers").asInt());
+        assertTrue(rep.at("/frame/removedMechanismNodes").asInt() >= 0);
         List<String> csv = Files.readAllLines(out.resolve("particles.csv"));
         assertEquals("x,y,z,fixed", csv.get(0));
         assertEquals(301, csv.size());

@@ -83,4 +83,56 @@ class WeakNodesTest {
         assertEquals(List.of(2, 3), java.util.Arrays.stream(p.removedNodeIds()).sorted().boxed().toList());
         assertEquals(3, p.frame().memberCount());
     }
+
+    /**
+     * A supported tetrahedron (base 100–102 fixed, apex 1) with a second tetrahedron hinged to it on
+     * the edge 1–100: nodes 2 and 3 each have three non-coplanar members (so no node-by-node check
+     * sees anything), yet the pair turns about the line 1–100 — a mechanism only the factorisation
+     * finds. With {@code brace} a member 2–101 locks the hinge.
+     */
+    private static Frame hingedPair(boolean brace) throws InvalidFrameException {
+        Frame.Builder b = Frame.builder(Material.S355);
+        int s0 = b.node(100, 0, 0, 0, true, true, true), s1 = b.node(101, 2, 0, 0, true, true, true);
+        int s2 = b.node(102, 1, 2, 0, true, true, true);
+        int apex = b.node(1, 1, 0.7, 1.6);
+        b.member(0, s0, apex, 1e-3);
+        b.member(1, s1, apex, 1e-3);
+        b.member(2, s2, apex, 1e-3);
+        int h2 = b.node(2, -0.8, -0.6, 1.1), h3 = b.node(3, -0.2, -1.1, 0.4);
+        b.member(3, h2, apex, 1e-3);
+        b.member(4, h2, s0, 1e-3);
+        b.member(5, h3, apex, 1e-3);
+        b.member(6, h3, s0, 1e-3);
+        b.member(7, h2, h3, 1e-3);
+        if (brace) b.member(8, h2, s1, 1e-3);
+        return b.build();
+    }
+
+    @Test
+    void hingedNodesAreRemovedUntilTheFrameIsStableAndAStableFrameIsLeftAlone() throws Exception {
+        Frame hinged = hingedPair(false);
+        StabilityCheck.check(hinged); // every node is braced by itself
+        assertThrows(UnstableFrameException.class, () -> {
+            StiffnessSystem s = new Analysis(hinged, 1).system();
+            s.assemble(hinged.areas());
+            s.factor();
+        });
+        WeakNodes.Pruned p = WeakNodes.removeMechanisms(hinged, 10, 0.5);
+        int[] removed = p.removedNodeIds().clone();
+        java.util.Arrays.sort(removed);
+        assertTrue(removed.length >= 1 && removed.length <= 2, "removed " + java.util.Arrays.toString(removed));
+        for (int id : removed) assertTrue(id == 2 || id == 3, "only the hinged nodes go: " + id);
+        assertEquals(-1, p.frame().nodeIndex(2));
+        assertEquals(-1, p.frame().nodeIndex(3));
+        // what is left solves
+        Analysis.analyse(p.frame(), List.of(new LoadCase("G", true, List.of(), List.of())), List.of());
+        // braced, nothing is removed and the same frame comes back
+        Frame braced = hingedPair(true);
+        WeakNodes.Pruned q = WeakNodes.removeMechanisms(braced, 10, 0.5);
+        assertSame(braced, q.frame());
+        assertEquals(0, q.removedNodeIds().length);
+        // a share too small to remove the pair: the mechanism is reported, not hidden
+        assertThrows(UnstableFrameException.class, () -> WeakNodes.removeMechanisms(hinged, 10, 0.1));
+        assertThrows(IllegalArgumentException.class, () -> WeakNodes.removeMechanisms(hinged, 0, 0.5));
+    }
 }
