@@ -37,7 +37,7 @@ import org.phaseframe.structure.LoadCase;
  * to the nearest node would carry it. The total force is therefore the same for every frame in
  * the volume (to round-off), whatever its node layout.
  */
-final class LoadModel {
+public final class LoadModel {
 
     /** Roof faces: outward unit normal n_z at least this; soffit faces at most minus this. */
     static final double FACING = 0.3;
@@ -61,7 +61,7 @@ final class LoadModel {
     }
 
     /** Self-weight only (today's fill). */
-    static LoadModel selfWeight() { return new LoadModel("self-weight", new double[0], 0); }
+    public static LoadModel selfWeight() { return new LoadModel("self-weight", new double[0], 0); }
 
     /** The roof loads on {@code mesh}, whose shells the doctor's {@code report} describes. */
     static LoadModel roof(Mesh mesh, MeshValidator.Report report) {
@@ -131,7 +131,7 @@ final class LoadModel {
     boolean selfWeightOnly() { return count == 0; }
 
     /** The load cases for a frame: G (self-weight only), or G1, G2, Q, W. */
-    List<LoadCase> cases(Frame frame) {
+    public List<LoadCase> cases(Frame frame) {
         if (selfWeightOnly()) return List.of(new LoadCase("G", true, List.of(), List.of()));
         int n = frame.nodeCount();
         double[] xyz = frame.positions();
@@ -156,7 +156,7 @@ final class LoadModel {
     }
 
     /** The combinations of {@link #cases}. */
-    List<Combination> combinations() {
+    public List<Combination> combinations() {
         if (selfWeightOnly()) {
             return List.of(new Combination("ULS", Combination.LimitState.ULS, Map.of("G", 1.35)),
                     new Combination("SLS", Combination.LimitState.SLS, Map.of("G", 1.0)));
