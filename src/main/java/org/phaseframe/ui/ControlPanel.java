@@ -31,6 +31,8 @@ final class ControlPanel extends VBox {
 
     final Button gas = new Button("Gas"), liquid = new Button("Liquid"), solid = new Button("Solid");
     final Button freezeThaw = new Button("Freeze-thaw ×N"), pause = new Button("Pause"), step = new Button("Step");
+    /** Analyse the solid (its action is set by the window, which runs it in the background); enabled in the solid only. */
+    final Button analyse = new Button("Analyse");
     final Button emit = new Button("Emit"), deleteSelected = new Button("Delete selected"), deleteRandom = new Button("Delete N at random");
     final Button fromVertices = new Button("From volume vertices"), fromFile = new Button("From supports file…"), release = new Button("Release all fixed");
     final ToggleButton placeFixed = new ToggleButton("Place on surface (click)");
@@ -62,6 +64,8 @@ final class ControlPanel extends VBox {
         freezeThaw.setTooltip(tip("Freeze-thaw optimisation (thesis chapter 5): N iterations of liquid → solid → liquid; strained zones grow denser."));
         pause.setTooltip(tip("Pause or resume the simulation thread."));
         step.setTooltip(tip("Pause and run one single step of the current state."));
+        analyse.setTooltip(tip("Analyse the solid's frame (linear, self-weight as fill: ULS 1.35 G, SLS 1.0 G) and colour the members by utilisation: green 0, yellow 1, red above 1."));
+        analyse.setDisable(true);
         gas.setOnAction(e -> driver.setState(State.GAS));
         liquid.setOnAction(e -> driver.setState(State.LIQUID));
         solid.setOnAction(e -> driver.setState(State.SOLID));
@@ -71,7 +75,7 @@ final class ControlPanel extends VBox {
         iterations.setPrefWidth(70);
         iterations.setTooltip(tip("N: number of freeze-thaw iterations"));
         for (Button b : new Button[] {gas, liquid, solid}) b.setPrefWidth(80);
-        FlowPane states = new FlowPane(6, 6, gas, liquid, solid, pause, step, freezeThaw, iterations);
+        FlowPane states = new FlowPane(6, 6, gas, liquid, solid, pause, step, freezeThaw, iterations, analyse);
         getChildren().add(section("State", states, true));
         change.setWrapText(true);
         change.setStyle("-fx-font-size: 11px;");

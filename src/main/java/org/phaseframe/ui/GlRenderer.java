@@ -17,7 +17,8 @@ import org.phaseframe.sim.Emitter;
  * face bounce directions; particles (free white, fixed in liquid green, supports magenta, selected
  * yellow); fading traces of the last positions (Figure 21); DT edges — frame members, hidden
  * boundary-crossing edges, edges of rejected tetrahedra; the solid's members red in tension and blue
- * in compression, thickness and node size by strain (Figure 25); the emitter cube (yellow).
+ * in compression, thickness and node size by strain (Figure 25), or after an analysis coloured by
+ * utilisation ({@link #utilisationColour}); the emitter cube (yellow).
  *
  * <p>Must be used on the GL thread only (Processing's animation thread). Not thread-safe.
  */
@@ -60,6 +61,7 @@ final class GlRenderer {
 
     // what is on the GPU
     private float[] upXyz, upNodeStrain, upStrain, upSpringXyz;
+    private Snapshot.Utilisation upUtilisation;
     private byte[] upKind;
     private int[] upMembers, upHidden, upOthers;
     private VolumeModel upVolume;
@@ -192,8 +194,9 @@ final class GlRenderer {
         if (s.members() != upMembers) ints(gl, membersIbo, upMembers = s.members());
         if (s.hidden() != upHidden) ints(gl, hiddenIbo, upHidden = s.hidden());
         if (s.others() != upOthers) ints(gl, othersIbo, upOthers = s.others());
-        if (s.springs().length > 0 && (s.strain() != upStrain || s.xyz() != upSpringXyz)) {
+        if (s.springs().length > 0 && (s.strain() != upStrain || s.xyz() != upSpringXyz || s.utilisation() != upUtilisation)) {
             upStrain = s.strain();
+            upUtilisation = s.utilisation();
             upSpringXyz = s.xyz();
             uploadSprings(gl, s);
         }
@@ -288,12 +291,20 @@ final class GlRenderer {
         for (int b = 0; b < nb; b++) springRange[b + 1] = springRange[b] + 2 * count[b];
         int[] at = springRange.clone();
         float[] v = new float[14 * m];
+        float[] util = s.utilisation() != null && s.utilisation().perSpring().length == m ? s.utilisation().perSpring() : null;
+        float[] rgb = new float[3];
         for (int k = 0; k < m; k++) {
             float t = max > 0 ? Math.abs(st[k]) / max : 0;
             float w = 0.3f + 0.7f * (float) Math.sqrt(t);
             float r, g, b;
             if (st[k] >= 0) { r = 0.55f + 0.45f * w; g = 0.55f * (1 - w) + 0.12f * w; b = 0.55f * (1 - w) + 0.1f * w; }
             else { r = 0.55f * (1 - w) + 0.12f * w; g = 0.55f * (1 - w) + 0.35f * w; b = 0.55f + 0.45f * w; }
+            if (util != null) {
+                utilisationColour(util[k], rgb);
+                r = rgb[0];
+                g = rgb[1];
+                b = rgb[2];
+            }
             for (int e = 0; e < 2; e++) {
                 int vi = at[bucket[k]]++;
                 int p = sp[2 * k + e];
@@ -307,6 +318,21 @@ final class GlRenderer {
             }
         }
         floats(gl, springVbo, v, v.length);
+    }
+
+    /**
+     * The utilisation ramp (after an analysis, members are drawn in it instead of by strain sign):
+     * green at 0, through yellow at 1 (fully used), red above 1 (over-utilised). Writes r, g, b in [0, 1].
+     */
+    static void utilisationColour(float u, float[] rgb) {
+        if (!(u <= 1)) { // above 1, and NaN: red
+            rgb[0] = 0.95f; rgb[1] = 0.1f; rgb[2] = 0.08f;
+            return;
+        }
+        float t = Math.max(0, u);
+        rgb[0] = 0.1f + 0.9f * t;
+        rgb[1] = 0.8f + 0.1f * t;
+        rgb[2] = 0.1f * (1 - t);
     }
 
     private void recordTrace(Snapshot s) {

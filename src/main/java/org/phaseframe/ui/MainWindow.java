@@ -75,6 +75,7 @@ final class MainWindow {
         this.driver = new SimDriver(options.seed());
         this.viewport = new Viewport(driver, view, selection, options.viewportW(), options.viewportH(), options.logFps());
         this.panel = new ControlPanel(driver, view, selection, this::chooseSupports);
+        panel.analyse.setOnAction(e -> analyse());
     }
 
     /** Builds and shows the window, starts the simulation thread and the viewport, and loads the start volume. */
@@ -193,11 +194,12 @@ final class MainWindow {
         int fixed = 0;
         for (byte k : s.kind()) if (k != Snapshot.FREE) fixed++;
         status.setText(String.format(Locale.ROOT,
-                "%s%s | particles %d (fixed %d) | tetrahedra %d | edges %d | steps %d | steps/s %.1f | frames/s %.1f | faces hit %.0f%% | spacing %.3g m%s%s",
-                t.state(), t.running() ? "" : " (paused)", s.n(), fixed, s.springs().length > 0 ? 0 : t.tetrahedra(),
+                "%s%s%s | particles %d (fixed %d) | tetrahedra %d | edges %d | steps %d | steps/s %.1f | frames/s %.1f | faces hit %.0f%% | spacing %.3g m%s%s",
+                t.state(), t.running() ? "" : " (paused)", utilisationLegend(s), s.n(), fixed, s.springs().length > 0 ? 0 : t.tetrahedra(),
                 viewport.edgesDrawn(), t.steps(), t.stepsPerSecond(), viewport.fps(), 100 * t.facesHitFraction(), t.spacing(),
                 t.freezeThawLeft() > 0 ? " | freeze-thaw " + (t.freezeThawDone() + 1) + "/" + (t.freezeThawDone() + t.freezeThawLeft()) : "",
                 t.message().isEmpty() ? "" : " | " + t.message()));
+        panel.analyse.setDisable(analysing != null || t.state() != org.phaseframe.sim.State.SOLID);
         panel.pause.setText(t.running() ? "Pause" : "Resume");
     }
 
@@ -284,6 +286,68 @@ final class MainWindow {
         }
         Throwable c = x instanceof java.util.concurrent.CompletionException && x.getCause() != null ? x.getCause() : x;
         error(title, List.of(String.valueOf(c.getMessage())));
+    }
+
+    // ------------------------------------------------------------------ analysis
+
+    /** The analysis running, or null (FX thread only). */
+    private Task<?> analysing;
+
+    /**
+     * Analyse: takes the solid's frame between two steps, then off the FX and simulation threads runs
+     * a linear analysis under the default load model of {@code fill} (self-weight, ULS 1.35 G, SLS 1.0 G)
+     * with a progress dialog and Cancel; the members are then drawn by utilisation and the status bar
+     * gives the legend. Cancel drops the result (the solver itself cannot be stopped part way; it
+     * finishes on its daemon thread and is discarded) and leaves the view as it was. An unstable or
+     * invalid frame is a one-line dialog naming the nodes. Call on the FX thread.
+     */
+    Task<?> analyse() {
+        record Done(Snapshot.Utilisation utilisation, int epoch) {}
+        Task<Done> t = background("Analysing the solid", progress -> {
+            SimDriver.SolidFrame sf = driver.solidFrame().get();
+            if (!progress.update(1, 3)) throw new java.util.concurrent.CancellationException();
+            org.phaseframe.structure.Frame f = sf.frame();
+            org.phaseframe.app.LoadModel loads = org.phaseframe.app.LoadModel.selfWeight();
+            // One solver thread: the simulation and the FX thread keep the other core.
+            org.phaseframe.structure.AnalysisResult r = new org.phaseframe.structure.Analysis(f, 1).run(loads.cases(f), loads.combinations());
+            if (!progress.update(2, 3)) throw new java.util.concurrent.CancellationException();
+            double[] u = r.envelope().maxUtilisation();
+            if (u == null) throw new IllegalStateException("the analysis checked no member (no sections)");
+            float[] per = new float[f.memberCount()];
+            for (int m = 0; m < per.length; m++) per[m] = (float) u[m];
+            return new Done(new Snapshot.Utilisation(per, r.maxUtilisation(), r.envelope().maxDisplacement()), sf.epoch());
+        }, d -> {
+            analysing = null;
+            driver.showUtilisation(d.utilisation(), d.epoch());
+        }, x -> {
+            analysing = null;
+            Throwable c = x instanceof java.util.concurrent.ExecutionException && x.getCause() != null ? x.getCause() : x;
+            if (c instanceof org.phaseframe.structure.InvalidFrameException i) error("Analysis", i.problems());
+            else error("Analysis", List.of(String.valueOf(c.getMessage())));
+        });
+        t.addEventHandler(javafx.concurrent.WorkerStateEvent.WORKER_STATE_CANCELLED, e -> {
+            analysing = null;
+            driver.note("analysis cancelled; the view is as it was");
+        });
+        analysing = t;
+        panel.analyse.setDisable(true);
+        return t;
+    }
+
+    /** Cancels the running analysis, if any (the Cancel button of its progress dialog). FX thread. */
+    void cancelAnalysis() {
+        if (analysing != null) analysing.cancel();
+    }
+
+    /** The status bar's text (for tests). FX thread. */
+    String statusText() { return status.getText(); }
+
+    /** The status bar's legend of the last analysis, or "" when the snapshot has none. */
+    private static String utilisationLegend(Snapshot s) {
+        Snapshot.Utilisation u = s.utilisation();
+        if (u == null) return "";
+        return String.format(Locale.ROOT, " | analysed (self-weight): max utilisation %.4f, max displacement %.3f mm (green 0 → yellow 1 → red > 1)",
+                u.max(), 1e3 * u.maxDisplacement());
     }
 
     // ------------------------------------------------------------------ sessions

@@ -133,6 +133,9 @@ final class SimDriver {
     private int[] springsCopy = Snapshot.NO_INTS;
     private boolean springsCurrent;
     private boolean[] facesHitCopy = new boolean[0];
+    /** Bumped whenever the solid's springs are copied anew: an analysis of older springs is dropped. */
+    private int springsEpoch;
+    private Snapshot.Utilisation utilisation;
     private byte[] kindCopy = new byte[0];
     private int facesHitCount = -1;
 
@@ -396,6 +399,42 @@ final class SimDriver {
         return done;
     }
 
+    /** The solid's frame (member k = spring k, see {@link FrameAssembler#current}) and the springs' epoch it was taken at. */
+    record SolidFrame(Frame frame, int epoch) {}
+
+    /**
+     * Takes the solid's frame between two steps (cheap: one pass over the springs); completes
+     * exceptionally with IllegalStateException outside the solid. The analysis itself runs elsewhere.
+     */
+    CompletableFuture<SolidFrame> solidFrame() {
+        CompletableFuture<SolidFrame> done = new CompletableFuture<>();
+        send(d -> {
+            try {
+                if (d.sim == null || d.sim.state() != State.SOLID) throw new IllegalStateException("analysis needs the solid state: press Solid first");
+                d.currentSprings();
+                done.complete(new SolidFrame(FrameAssembler.current(d.sim, FrameAssembler.defaultSection()), d.springsEpoch));
+            } catch (Exception e) {
+                done.completeExceptionally(e);
+            }
+        });
+        return done;
+    }
+
+    /** Puts {@code line} in the status bar's message. */
+    void note(String line) { send(d -> d.message = line); }
+
+    /** Shows {@code u} on the springs of {@code epoch}; dropped (with a status line) if they were frozen anew since. */
+    void showUtilisation(Snapshot.Utilisation u, int epoch) {
+        send(d -> {
+            if (d.sim == null || d.sim.state() != State.SOLID || epoch != d.springsEpoch) {
+                d.message = "analysis dropped: the solid changed while it ran";
+                return;
+            }
+            d.utilisation = u;
+            d.message = "";
+        });
+    }
+
     /**
      * Saves the whole run as a session ({@link SessionFile}): the state is encoded on the simulation
      * thread between two steps, the file is written atomically off it. Completes with a one-line
@@ -525,7 +564,8 @@ final class SimDriver {
         Snapshot l = latest.get();
         if (l != null && l.volume() == volume) {
             latest.set(new Snapshot(++serial, l.generation(), l.volume(), l.n(), l.xyz(), l.kind(), l.members(), l.hidden(), l.others(),
-                    l.springs(), l.strain(), l.nodeStrain(), l.facesHit(), l.facesHitCount(), l.emitter(), stats(l.stats().tetrahedra(), l.stats().kineticEnergy())));
+                    l.springs(), l.strain(), l.nodeStrain(), l.facesHit(), l.facesHitCount(), l.emitter(), stats(l.stats().tetrahedra(), l.stats().kineticEnergy()),
+                    l.utilisation()));
         }
         dirty = true;
     }
@@ -661,7 +701,7 @@ final class SimDriver {
         if (sim == null) {
             latest.set(new Snapshot(++serial, generation, null, 0, Snapshot.NO_FLOATS, new byte[0], Snapshot.NO_INTS,
                     Snapshot.NO_INTS, Snapshot.NO_INTS, Snapshot.NO_INTS, Snapshot.NO_FLOATS, null, new boolean[0], 0, null,
-                    stats(0, 0)));
+                    stats(0, 0), null));
             return;
         }
         Particles p = sim.particles();
@@ -703,11 +743,7 @@ final class SimDriver {
         float[] strain = Snapshot.NO_FLOATS;
         float[] nodeStrain = null;
         if (sim.state() == State.SOLID) {
-            if (!springsCurrent) {
-                springsCopy = Arrays.copyOf(sim.springs(), 2 * sim.springCount());
-                springsCurrent = true;
-            }
-            springs = springsCopy;
+            springs = currentSprings();
             strain = new float[sim.springCount()];
             double[] s = sim.springStrains();
             for (int k = 0; k < strain.length; k++) strain[k] = (float) s[k];
@@ -728,7 +764,18 @@ final class SimDriver {
             fitness = edgeCV = Double.NaN;
         }
         latest.set(new Snapshot(++serial, generation, volume, n, xyz, kind, members, hidden, others, springs, strain,
-                nodeStrain, facesHitCopy, facesHitCount, emitter, stats(tetrahedra, ke)));
+                nodeStrain, facesHitCopy, facesHitCount, emitter, stats(tetrahedra, ke), sim.state() == State.SOLID ? utilisation : null));
+    }
+
+    /** The published copy of the solid's springs, copied anew (new epoch, no utilisation) after a freeze. */
+    private int[] currentSprings() {
+        if (!springsCurrent) {
+            springsCopy = Arrays.copyOf(sim.springs(), 2 * sim.springCount());
+            springsCurrent = true;
+            springsEpoch++;
+            utilisation = null;
+        }
+        return springsCopy;
     }
 
     private static byte kindOf(Particles p, int i) {

@@ -27,10 +27,12 @@ import org.phaseframe.sim.State;
  * @param facesHit      faces hit at least once by a particle
  * @param facesHitCount number of true entries of {@code facesHit}
  * @param stats         the figures shown in the status bar and charts
+ * @param utilisation   the last structural analysis of the solid's members (the Analyse button), or null
+ *                      when none was run since the springs were last frozen
  */
 record Snapshot(long serial, int generation, VolumeModel volume, int n, float[] xyz, byte[] kind,
                 int[] members, int[] hidden, int[] others, int[] springs, float[] strain, float[] nodeStrain,
-                boolean[] facesHit, int facesHitCount, Emitter emitter, Stats stats) {
+                boolean[] facesHit, int facesHitCount, Emitter emitter, Stats stats, Utilisation utilisation) {
 
     static final byte FREE = 0, FIXED = 1, SUPPORT = 2;
 
@@ -51,6 +53,15 @@ record Snapshot(long serial, int generation, VolumeModel volume, int n, float[] 
                  double lastCommandMs, double maxCommandMs, int stepsPerFrame, int freezeThawLeft, int freezeThawDone,
                  GasParameters gas, LiquidParameters liquid, SolidParameters solid, double allowedCrossing,
                  double minRadiusRatio, String message) {}
+
+    /**
+     * A linear analysis of the solid's frame (self-weight, ULS 1.35 G and SLS 1.0 G, as {@code fill}).
+     *
+     * @param perSpring       largest ULS utilisation of each spring (member k = spring k), ≥ 0, unitless
+     * @param max             the largest of them
+     * @param maxDisplacement largest node displacement over the combinations (m)
+     */
+    record Utilisation(float[] perSpring, double max, double maxDisplacement) {}
 
     static final int[] NO_INTS = new int[0];
     static final float[] NO_FLOATS = new float[0];
