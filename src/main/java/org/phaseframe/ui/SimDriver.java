@@ -447,8 +447,10 @@ final class SimDriver {
             try {
                 if (d.sim == null) throw new IllegalStateException("nothing to save: no volume loaded");
                 var m = d.volume.mesh();
-                encoded.complete(SessionFile.encode(new Session(d.volume.file().getFileName().toString(), m.xyz(), m.triangles(), d.sessionSeed, d.sim)));
+                byte[] bytes = SessionFile.encode(new Session(d.volume.file().getFileName().toString(), m.xyz(), m.triangles(), d.sessionSeed, d.sim));
+                // the line before the completion: the writing stage may run the moment it completes
                 line[0] = d.sim.particles().size() + " particles (" + d.sim.state() + ", step " + d.sim.steps() + ") saved to " + file;
+                encoded.complete(bytes);
             } catch (Exception e) {
                 encoded.completeExceptionally(e);
             }
