@@ -18,43 +18,29 @@ public final class StabilityCheck {
     /** @throws UnstableFrameException listing the nodes found, one reason per kind */
     public static void check(Frame frame) throws UnstableFrameException {
         int n = frame.nodeCount();
-        double[] mm = new double[9 * n];
+        double[] mm = directionMatrices(frame, null);
         int[] visible = new int[n], hiddenOnly = new int[n];
         for (int e = 0; e < frame.memberCount(); e++) {
             int a = frame.start(e), b = frame.end(e);
             if (frame.hidden(e)) {
                 hiddenOnly[a]++;
                 hiddenOnly[b]++;
-                continue;
-            }
-            visible[a]++;
-            visible[b]++;
-            double l = frame.length(e);
-            double[] d = new double[3];
-            for (int q = 0; q < 3; q++) d[q] = (frame.coordinate(b, q) - frame.coordinate(a, q)) / l;
-            for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++) {
-                mm[9 * a + 3 * r + c] += d[r] * d[c];
-                mm[9 * b + 3 * r + c] += d[r] * d[c];
+            } else {
+                visible[a]++;
+                visible[b]++;
             }
         }
         List<Integer> loose = new ArrayList<>(), hiddenNodes = new ArrayList<>(), flat = new ArrayList<>();
         double tol = frame.tolerances().coplanarRelative();
         for (int i = 0; i < n; i++) {
             int fixed = 0;
-            for (int a = 0; a < 3; a++) if (frame.supported(i, a)) {
-                fixed++;
-                mm[9 * i + 4 * a] += 1.0;
-            }
+            for (int a = 0; a < 3; a++) if (frame.supported(i, a)) fixed++;
             if (fixed == 3) continue;
             if (visible[i] == 0) {
                 if (hiddenOnly[i] > 0) hiddenNodes.add(frame.nodeId(i)); else loose.add(frame.nodeId(i));
                 continue;
             }
-            int o = 9 * i;
-            double det = mm[o] * (mm[o + 4] * mm[o + 8] - mm[o + 5] * mm[o + 7])
-                    - mm[o + 1] * (mm[o + 3] * mm[o + 8] - mm[o + 5] * mm[o + 6])
-                    + mm[o + 2] * (mm[o + 3] * mm[o + 7] - mm[o + 4] * mm[o + 6]);
-            double tr3 = (mm[o] + mm[o + 4] + mm[o + 8]) / 3;
+            double det = det3(mm, 9 * i), tr3 = trace3(mm, 9 * i);
             if (!(det > tol * tr3 * tr3 * tr3)) flat.add(frame.nodeId(i));
         }
         List<String> reasons = new ArrayList<>();
@@ -85,4 +71,38 @@ public final class StabilityCheck {
         java.util.Arrays.sort(a);
         return a;
     }
+
+    /**
+     * Per node, the 3×3 matrix {@code Σ d dᵀ} over the unit directions d of its visible members
+     * (between {@code alive} nodes; null for all), plus 1 on the diagonal of each supported axis,
+     * row-major at {@code 9·node}: the bracing measure of this check and of {@link WeakNodes}.
+     */
+    static double[] directionMatrices(Frame frame, boolean[] alive) {
+        double[] mm = new double[9 * frame.nodeCount()];
+        double[] d = new double[3];
+        for (int e = 0; e < frame.memberCount(); e++) {
+            int a = frame.start(e), b = frame.end(e);
+            if (frame.hidden(e) || alive != null && (!alive[a] || !alive[b])) continue;
+            double l = frame.length(e);
+            for (int q = 0; q < 3; q++) d[q] = (frame.coordinate(b, q) - frame.coordinate(a, q)) / l;
+            for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++) {
+                mm[9 * a + 3 * r + c] += d[r] * d[c];
+                mm[9 * b + 3 * r + c] += d[r] * d[c];
+            }
+        }
+        for (int i = 0; i < frame.nodeCount(); i++) {
+            for (int ax = 0; ax < 3; ax++) if (frame.supported(i, ax)) mm[9 * i + 4 * ax] += 1.0;
+        }
+        return mm;
+    }
+
+    /** Determinant of the 3×3 matrix at {@code m[o..o+9)}. */
+    static double det3(double[] m, int o) {
+        return m[o] * (m[o + 4] * m[o + 8] - m[o + 5] * m[o + 7])
+                - m[o + 1] * (m[o + 3] * m[o + 8] - m[o + 5] * m[o + 6])
+                + m[o + 2] * (m[o + 3] * m[o + 7] - m[o + 4] * m[o + 6]);
+    }
+
+    /** A third of the trace of the 3×3 matrix at {@code m[o..o+9)}. */
+    static double trace3(double[] m, int o) { return (m[o] + m[o + 4] + m[o + 8]) / 3; }
 }

@@ -36,35 +36,14 @@ public final class WeakNodes {
     }
 
     private static double[] bracing(Frame frame, boolean[] alive) {
-        int n = frame.nodeCount();
-        double[] mm = new double[9 * n];
-        for (int e = 0; e < frame.memberCount(); e++) {
-            int a = frame.start(e), b = frame.end(e);
-            if (frame.hidden(e) || !alive[a] || !alive[b]) continue;
-            double l = frame.length(e);
-            double[] d = new double[3];
-            for (int q = 0; q < 3; q++) d[q] = (frame.coordinate(b, q) - frame.coordinate(a, q)) / l;
-            for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++) {
-                mm[9 * a + 3 * r + c] += d[r] * d[c];
-                mm[9 * b + 3 * r + c] += d[r] * d[c];
-            }
-        }
-        double[] out = new double[n];
-        for (int i = 0; i < n; i++) {
-            int fixed = 0;
-            for (int ax = 0; ax < 3; ax++) if (frame.supported(i, ax)) {
-                fixed++;
-                mm[9 * i + 4 * ax] += 1.0;
-            }
-            if (fixed == 3) {
+        double[] mm = StabilityCheck.directionMatrices(frame, alive);
+        double[] out = new double[frame.nodeCount()];
+        for (int i = 0; i < out.length; i++) {
+            if (frame.supported(i, 0) && frame.supported(i, 1) && frame.supported(i, 2)) {
                 out[i] = 1;
                 continue;
             }
-            int o = 9 * i;
-            double det = mm[o] * (mm[o + 4] * mm[o + 8] - mm[o + 5] * mm[o + 7])
-                    - mm[o + 1] * (mm[o + 3] * mm[o + 8] - mm[o + 5] * mm[o + 6])
-                    + mm[o + 2] * (mm[o + 3] * mm[o + 7] - mm[o + 4] * mm[o + 6]);
-            double tr3 = (mm[o] + mm[o + 4] + mm[o + 8]) / 3;
+            double det = StabilityCheck.det3(mm, 9 * i), tr3 = StabilityCheck.trace3(mm, 9 * i);
             out[i] = tr3 > 0 ? Math.max(0, det) / (tr3 * tr3 * tr3) : 0;
         }
         return out;

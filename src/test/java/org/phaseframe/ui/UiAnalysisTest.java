@@ -27,9 +27,7 @@ class UiAnalysisTest {
 
     @BeforeAll
     static void start() throws Exception {
-        UiHarness.assumeDisplay();
-        w = UiHarness.open(UiHarness.options("torus", 800, 900, 620));
-        await("the embedded canvas is in place", () -> w.viewport().fps() > 0, 30);
+        w = UiHarness.openSample();
     }
 
     @Test

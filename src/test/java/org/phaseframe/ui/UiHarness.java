@@ -47,6 +47,17 @@ final class UiHarness {
         return window;
     }
 
+    /**
+     * The window the real-window tests share (the torus with 800 particles, 900×620), once the
+     * embedded canvas draws; skips the calling test without a display.
+     */
+    static MainWindow openSample() throws Exception {
+        assumeDisplay();
+        MainWindow m = open(options("torus", 800, 900, 620));
+        await("the embedded canvas is in place", () -> m.viewport().fps() > 0, 30);
+        return m;
+    }
+
     static AppOptions options(String mesh, int particles, int w, int h) {
         return new AppOptions(false, Path.of("resources/meshes/" + mesh + ".obj"), null, particles, w, h, true, 1);
     }
