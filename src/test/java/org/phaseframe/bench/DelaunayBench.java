@@ -1,6 +1,5 @@
 package org.phaseframe.bench;
 
-import java.nio.file.Path;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -14,16 +13,10 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.TearDown;
-import org.phaseframe.boundary.Boundary;
 import org.phaseframe.delaunay.Delaunay;
 import org.phaseframe.delaunay.Topology;
 import org.phaseframe.geom.Predicates;
-import org.phaseframe.geom.Progress;
-import org.phaseframe.io.VolumeLoader;
-import org.phaseframe.sim.Emitter;
-import org.phaseframe.sim.GasParameters;
 import org.phaseframe.sim.Particles;
-import org.phaseframe.sim.Rng;
 import org.phaseframe.sim.Simulation;
 
 /**
@@ -128,8 +121,8 @@ public class DelaunayBench {
     }
 
     /**
-     * Recorded liquid motion on the bunny (the LiquidStepBench set-up: 2,000 gas steps, 50 liquid
-     * steps past the first spreading, then 40 recorded frames), replayed back and forth so that
+     * Recorded liquid motion on the bunny (the {@link LiquidBunny} set-up of LiquidStepBench: 2,000 gas
+     * steps, 50 liquid steps past the first spreading, then 40 recorded frames), replayed back and forth so that
      * every call moves the points by one real liquid step: {@link Delaunay#update} against a full
      * {@link Delaunay#build} of the same frames.
      */
@@ -144,15 +137,8 @@ public class DelaunayBench {
 
         @Setup(Level.Trial)
         public void setUp() throws Exception {
-            VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
-            Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
-            Rng rng = new Rng(1);
-            Particles p = new Particles(particles);
-            Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(particles, p, b, rng);
-            Simulation sim = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
-            sim.run(2000, Progress.NONE);
-            sim.setState(org.phaseframe.sim.State.LIQUID);
-            sim.run(50, Progress.NONE);
+            Simulation sim = LiquidBunny.settled(particles);
+            Particles p = sim.particles();
             frames = new double[FRAMES][];
             for (int f = 0; f < FRAMES; f++) {
                 sim.step();

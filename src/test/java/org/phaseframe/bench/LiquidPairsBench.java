@@ -1,6 +1,5 @@
 package org.phaseframe.bench;
 
-import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
@@ -16,16 +15,12 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 import org.phaseframe.boundary.Boundary;
 import org.phaseframe.delaunay.Topology;
-import org.phaseframe.io.VolumeLoader;
-import org.phaseframe.sim.Emitter;
-import org.phaseframe.sim.GasParameters;
 import org.phaseframe.sim.Particles;
-import org.phaseframe.sim.Rng;
 import org.phaseframe.sim.Simulation;
 
 /**
  * The parts of a liquid step on the bunny outside the Delaunay build, on the state of
- * {@link LiquidStepBench} (2,000 gas and 50 liquid steps): the 2-step pair list
+ * {@link LiquidStepBench} ({@link LiquidBunny}: 2,000 gas and 50 liquid steps): the 2-step pair list
  * ({@link Topology#buildPairs}) against gathering every particle's neighbourhood, and the outside
  * length of the connections the distance filter cannot clear (near the surface), by
  * {@link Boundary#outsideLength} against the same formula over two {@link Boundary#firstHit}
@@ -54,15 +49,9 @@ public class LiquidPairsBench {
 
     @Setup(Level.Trial)
     public void setUp() throws Exception {
-        VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
-        boundary = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
-        Rng rng = new Rng(1);
-        Particles p = new Particles(particles);
-        Emitter.defaultFor(boundary, v.mesh().bounds(), v.report().volume(), rng).emit(particles, p, boundary, rng);
-        Simulation sim = new Simulation(boundary, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
-        sim.run(2000, org.phaseframe.geom.Progress.NONE);
-        sim.setState(org.phaseframe.sim.State.LIQUID);
-        sim.run(50, org.phaseframe.geom.Progress.NONE);
+        Simulation sim = LiquidBunny.settled(particles);
+        boundary = sim.boundary();
+        Particles p = sim.particles();
         sim.updateTopology();
         topo = sim.topology();
         n = p.size();
