@@ -211,26 +211,31 @@ public final class Boundary {
      * cheaper than the BVH). No allocation after the thread's first query; thread-safe.
      */
     public double outsideLength(double ax, double ay, double az, double bx, double by, double bz) {
-        double tExit = walkFirstHit(ax, ay, az, bx, by, bz);
+        Scratch s = tree.scratch.get();
+        double tExit = walkFirstHit(ax, ay, az, bx, by, bz, s);
         if (Double.isNaN(tExit)) return 0;
-        double tEnter = walkFirstHit(bx, by, bz, ax, ay, az);
+        double tEnter = walkFirstHit(bx, by, bz, ax, ay, az, s);
         if (Double.isNaN(tEnter)) tEnter = 0;
         double len = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
         return Math.max(0, 1 - tExit - tEnter) * len;
     }
 
-    /** The t in [0, 1] of {@link #firstHit}(p, q), or NaN when it returns -1; walks the grid at any length. */
-    private double walkFirstHit(double px, double py, double pz, double qx, double qy, double qz) {
+    /**
+     * The t in [0, 1] of {@link #firstHit}(p, q), or NaN when it returns -1; walks the grid at any
+     * length. Without the grid's clear-box pre-check of {@link #firstHit}, which the liquid's
+     * near-surface connections almost never pass: over clear cells the walk tests no face, and
+     * any face it does test is then farther than weld from the segment and not crossed, so the
+     * answer is the same.
+     */
+    private double walkFirstHit(double px, double py, double pz, double qx, double qy, double qz, Scratch s) {
         double dx = qx - px, dy = qy - py, dz = qz - pz;
         if (dx == 0 && dy == 0 && dz == 0) return Double.NaN;
-        double ex = px + dx, ey = py + dy, ez = pz + dz;
-        if (grid.clear(Math.min(px, ex), Math.min(py, ey), Math.min(pz, ez), Math.max(px, ex), Math.max(py, ey), Math.max(pz, ez))) {
-            return Double.NaN;
-        }
-        Scratch s = tree.scratch.get();
         int slot = tree.hit(px, py, pz, dx, dy, dz, 0, 1, true, Double.POSITIVE_INFINITY, s);
         return slot < 0 ? Double.NaN : Watertight.clamp01(s.hit[0]);
     }
+
+    /** For tests: the occupancy grid in front of the BVH. */
+    OccupancyGrid grid() { return grid; }
 
     /** Reference for tests: {@link #firstHit} over every face without the BVH or the grid (O(F)). Same triangle test. */
     int firstHitBruteForce(double px, double py, double pz, double qx, double qy, double qz, double[] out) {

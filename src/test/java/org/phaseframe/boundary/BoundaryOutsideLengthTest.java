@@ -82,4 +82,48 @@ class BoundaryOutsideLengthTest {
         assertTrue(longOnes > n / 20, name + ": too few long connections: " + longOnes);
         assertEquals(0, b.outsideLength(pts[0], pts[1], pts[2], pts[0], pts[1], pts[2]), 0.0, "a point has no outside length");
     }
+
+    /**
+     * Short segments anywhere in the bounding box (deep inside, outside, across the surface), most of
+     * them over cells the occupancy grid marks clear: {@link Boundary#outsideLength}, which walks
+     * without the clear-box pre-check, gives exactly the {@link Boundary#firstHit} formula (which
+     * has it) and the brute force.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"bunny", "torus"})
+    void matchesFirstHitOnShortSegmentsOverClearCells(String name) {
+        TestMeshes.Flat m = TestMeshes.obj(name);
+        Boundary b = m.boundary();
+        Aabb box = Aabb.of(m.xyz());
+        double diag = box.diagonal(), h = b.grid().h;
+        SplittableRandom rnd = new SplittableRandom(31 * name.hashCode() + 7);
+        double[] h1 = new double[4], h2 = new double[4];
+        int n = 20_000, clear = 0, outside = 0;
+        for (int k = 0; k < n; k++) {
+            double ax = box.minX() + rnd.nextDouble() * (box.maxX() - box.minX());
+            double ay = box.minY() + rnd.nextDouble() * (box.maxY() - box.minY());
+            double az = box.minZ() + rnd.nextDouble() * (box.maxZ() - box.minZ());
+            double r = 4 * h * rnd.nextDouble(); // up to a few cells, the liquid's connection lengths
+            double bx = ax + r * (2 * rnd.nextDouble() - 1), by = ay + r * (2 * rnd.nextDouble() - 1), bz = az + r * (2 * rnd.nextDouble() - 1);
+            if (b.grid().clear(Math.min(ax, bx), Math.min(ay, by), Math.min(az, bz), Math.max(ax, bx), Math.max(ay, by), Math.max(az, bz))) clear++;
+            double len = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
+            double got = b.outsideLength(ax, ay, az, bx, by, bz);
+            double viaFirstHit = 0;
+            if (b.firstHit(ax, ay, az, bx, by, bz, h1) >= 0) {
+                double tEnter = b.firstHit(bx, by, bz, ax, ay, az, h2) >= 0 ? h2[0] : 0;
+                viaFirstHit = Math.max(0, 1 - h1[0] - tEnter) * len;
+            }
+            assertEquals(viaFirstHit, got, 0.0, "segment " + k + " against firstHit");
+            double brute = 0;
+            if (b.firstHitBruteForce(ax, ay, az, bx, by, bz, h1) >= 0) {
+                double tEnter = b.firstHitBruteForce(bx, by, bz, ax, ay, az, h2) >= 0 ? h2[0] : 0;
+                brute = Math.max(0, 1 - h1[0] - tEnter) * len;
+            }
+            assertEquals(brute, got, TOL * diag, "segment " + k + " against brute force");
+            if (got > 0) outside++;
+        }
+        assertTrue(clear > n / 2, name + ": too few segments over clear cells to be a test: " + clear);
+        assertTrue(clear < n - n / 20, name + ": too few segments near the surface to be a test: " + clear);
+        assertTrue(outside > 0, name + ": no segment left the volume");
+    }
 }
