@@ -17,4 +17,26 @@ public interface Progress {
      * @return false to cancel
      */
     boolean update(long done, long total);
+
+    /**
+     * Reports {@code done} of {@code total} and stops the operation if asked: the one cancellation
+     * point every long operation uses (imports, boundary builds, analyses, sizing).
+     *
+     * @throws java.util.concurrent.CancellationException when {@link #update} returns false
+     */
+    default void check(long done, long total) {
+        if (!update(done, total)) throw new java.util.concurrent.CancellationException("cancelled");
+    }
+
+    /**
+     * This progress seen by a part of the operation that covers {@code [from, to]} of {@code total}:
+     * the part's own {@code (done, partTotal)} is reported as {@code from + (to − from) · done /
+     * partTotal} of {@code total} ({@code from} while the part's total is unknown). Cancellation
+     * passes through unchanged.
+     */
+    default Progress within(long from, long to, long total) {
+        Progress outer = this;
+        return (done, partTotal) -> outer.update(
+                partTotal > 0 ? from + Math.round((double) (to - from) * Math.min(done, partTotal) / partTotal) : from, total);
+    }
 }

@@ -58,7 +58,7 @@ public final class VolumeLoader {
 
     /** Reports {@code done} of {@code total}; throws CancellationException if the progress asks to stop. */
     public static void stage(Progress progress, long done, long total) {
-        if (!progress.update(done, total)) throw new CancellationException("cancelled");
+        progress.check(done, total);
     }
 
     /** Judges an already built mesh (generated volumes, the GUI's import). */

@@ -5,6 +5,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.phaseframe.geom.Progress;
 
 /**
  * Linear static analysis of a pin-jointed frame by the direct stiffness method: load cases solved
@@ -21,6 +22,12 @@ import java.util.Set;
  *
  * <p>Failure: {@link UnstableFrameException} for mechanisms (by node), {@link InvalidFrameException}
  * for bad load cases or combinations (unknown names, non-finite values).
+ *
+ * <p>Cancellation: the overloads taking a {@link Progress} (the GUI's Analyse; the CLI passes none)
+ * report how far they are and throw {@link java.util.concurrent.CancellationException} soon after it
+ * says stop, also in the middle of the factorisation ({@link StiffnessSystem}); the results of a run
+ * that is not cancelled are bit for bit those of the plain methods. After a cancelled run the
+ * {@code Analysis} can be run again.
  */
 public final class Analysis {
 
@@ -30,10 +37,19 @@ public final class Analysis {
     /** Checks stability node by node and prepares the solver, using {@link StiffnessSystem#defaultThreads()}. */
     public Analysis(Frame frame) throws UnstableFrameException { this(frame, StiffnessSystem.defaultThreads()); }
 
-    public Analysis(Frame frame, int threads) throws UnstableFrameException {
+    public Analysis(Frame frame, int threads) throws UnstableFrameException { this(frame, threads, Progress.NONE); }
+
+    /**
+     * As {@link #Analysis(Frame, int)}, reporting the symbolic phases to {@code progress} and
+     * stopping between them when it says so.
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     */
+    public Analysis(Frame frame, int threads, Progress progress) throws UnstableFrameException {
         StabilityCheck.check(frame);
+        progress.check(0, 3);
         this.frame = frame;
-        this.system = new StiffnessSystem(frame, threads);
+        this.system = new StiffnessSystem(frame, threads, progress);
     }
 
     /** One-shot analysis with the frame's own areas. */
@@ -48,7 +64,13 @@ public final class Analysis {
 
     /** Runs with the frame's own areas and sections. */
     public AnalysisResult run(List<LoadCase> cases, List<Combination> combinations) throws UnstableFrameException, InvalidFrameException {
-        return run(frame, cases, combinations);
+        return run(frame, cases, combinations, Progress.NONE);
+    }
+
+    /** As {@link #run(List, List)}, with progress and cancellation as {@link #run(Frame, List, List, Progress)}. */
+    public AnalysisResult run(List<LoadCase> cases, List<Combination> combinations, Progress progress)
+            throws UnstableFrameException, InvalidFrameException {
+        return run(frame, cases, combinations, progress);
     }
 
     /**
@@ -56,6 +78,18 @@ public final class Analysis {
      * {@link Frame#withAreas} or {@link Frame#withSections}).
      */
     public AnalysisResult run(Frame sized, List<LoadCase> cases, List<Combination> combinations)
+            throws UnstableFrameException, InvalidFrameException {
+        return run(sized, cases, combinations, Progress.NONE);
+    }
+
+    /**
+     * As {@link #run(Frame, List, List)}, reporting to {@code progress} the unknowns factored, then
+     * one more per load case solved, of {@code unknowns + cases}, and stopping soon after it says so
+     * (during the assembly, the factorisation and the solves).
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     */
+    public AnalysisResult run(Frame sized, List<LoadCase> cases, List<Combination> combinations, Progress progress)
             throws UnstableFrameException, InvalidFrameException {
         if (sized.memberCount() != frame.memberCount() || sized.nodeCount() != frame.nodeCount()) {
             throw new IllegalArgumentException("the sized frame must have the analysed frame's topology");
@@ -75,8 +109,9 @@ public final class Analysis {
 
         int n = frame.nodeCount(), m = frame.memberCount();
         double[] areas = sized.areas();
-        system.assemble(areas);
-        system.factor();
+        long nu = system.unknowns(), total = nu + cases.size();
+        system.assemble(areas, progress.within(0, 0, total));
+        system.factor(progress.within(0, nu, total));
         double[] res = new double[2 * m];
         MemberChecks.resistances(sized, res);
         List<CaseResult> caseResults = new ArrayList<>();
@@ -84,7 +119,9 @@ public final class Analysis {
         for (LoadCase c : cases) {
             c.loadVector(sized, areas, f);
             double[] u = new double[3 * n], axial = new double[m], reactions = new double[3 * n];
-            system.solve(f, u);
+            long k = nu + caseResults.size();
+            system.solve(f, u, progress.within(k, k + 1, total));
+            progress.check(k + 1, total);
             system.axialForces(u, areas, axial);
             system.reactions(f, axial, reactions);
             caseResults.add(result(c.name(), null, u, axial, reactions, res));

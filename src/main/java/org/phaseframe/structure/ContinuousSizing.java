@@ -3,6 +3,7 @@ package org.phaseframe.structure;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.phaseframe.geom.Progress;
 
 /**
  * Minimum-weight sizing of a truss with continuous member areas under stress and displacement
@@ -85,6 +86,17 @@ public final class ContinuousSizing {
 
     /** Optimises from {@code initialArea} in every group. */
     public static Result optimise(Problem p, double initialArea, Options o) throws UnstableFrameException {
+        return optimise(p, initialArea, o, Progress.NONE);
+    }
+
+    /**
+     * As {@link #optimise(Problem, double, Options)}, reporting the iterations done of {@code
+     * o.maxIterations()} and stopping when {@code progress} says so (also inside an iteration's
+     * factorisation).
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     */
+    public static Result optimise(Problem p, double initialArea, Options o, Progress progress) throws UnstableFrameException {
         Frame frame = p.frame();
         int ng = p.groups().length, m = frame.memberCount(), n = frame.nodeCount();
         double[] w = new double[ng];
@@ -111,8 +123,9 @@ public final class ContinuousSizing {
         while (it < o.maxIterations()) {
             it++;
             double[] areas = p.memberAreas(a);
-            sys.assemble(areas);
-            sys.factor();
+            Progress step = progress.within(it - 1, it, o.maxIterations());
+            sys.assemble(areas, step);
+            sys.factor(step);
             for (int q = 0; q < nc; q++) {
                 p.cases().get(q).loadVector(frame, areas, f);
                 sys.solve(f, u[q]);

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import org.phaseframe.geom.Progress;
 
 /**
  * Catalogue sizing by iterated fully stressed design, the procedure the thesis describes for the
@@ -24,7 +25,9 @@ import java.util.Set;
  * prediction meets the limit; then stress sizing resumes with up-sizing only. Both loops are bounded.
  *
  * <p>SI units (the checks use f_y in Pa). Every analysis is a full factorisation of the frame
- * (the symbolic phase is done once). Not thread-safe; deterministic.
+ * (the symbolic phase is done once). Not thread-safe; deterministic. With a {@link Progress}, it
+ * reports the iterations run of {@code maxIterations} and stops soon after the progress says so
+ * ({@link java.util.concurrent.CancellationException}), also inside an iteration's factorisation.
  */
 public final class FullyStressedDesign {
 
@@ -72,6 +75,18 @@ public final class FullyStressedDesign {
     /** Sizes {@code frame} from the lightest section in every group. */
     public static Result size(Frame frame, SectionCatalogue catalogue, List<LoadCase> cases, List<Combination> combinations,
                               Options options) throws UnstableFrameException, InvalidFrameException {
+        return size(frame, catalogue, cases, combinations, options, Progress.NONE);
+    }
+
+    /**
+     * As {@link #size(Frame, SectionCatalogue, List, List, Options)}, reporting the iterations done of
+     * {@code options.maxIterations()} (an iteration's analysis in between) and stopping when
+     * {@code progress} says so.
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     */
+    public static Result size(Frame frame, SectionCatalogue catalogue, List<LoadCase> cases, List<Combination> combinations,
+                              Options options, Progress progress) throws UnstableFrameException, InvalidFrameException {
         int m = frame.memberCount();
         int[] groupOf = options.groupOf();
         if (groupOf == null) {
@@ -84,7 +99,8 @@ public final class FullyStressedDesign {
         int[][] members = groupMembers(groupOf, ng, frame);
         int[] design = new int[ng];          // catalogue index per group
         int[] floor = new int[ng];           // lower bound (cycling guard / deflection up-sizing)
-        Analysis analysis = new Analysis(frame);
+        long iterations = options.maxIterations();
+        Analysis analysis = new Analysis(frame, StiffnessSystem.defaultThreads(), progress.within(0, 0, iterations));
         Set<String> seen = new HashSet<>();
         List<int[]> history = new ArrayList<>();
         boolean cycled = false, converged = false;
@@ -95,7 +111,7 @@ public final class FullyStressedDesign {
         while (it < options.maxIterations()) {
             it++;
             sized = frame.withSections(sections(design, groupOf, catalogue, m));
-            r = analysis.run(sized, cases, combinations);
+            r = analysis.run(sized, cases, combinations, progress.within(it - 1, it, iterations));
             List<CaseResult> uls = limitState(r, Combination.LimitState.ULS);
             int[] next = new int[ng];
             boolean inadequate = false;

@@ -1,9 +1,15 @@
 package org.phaseframe.structure;
 
 import java.util.Arrays;
+import java.util.concurrent.CancellationException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
+import org.phaseframe.geom.Progress;
 
 /**
  * Supernodal sparse Cholesky factorisation {@code P K Pᵀ = L Lᵀ} of a symmetric positive definite
@@ -32,12 +38,26 @@ import java.util.concurrent.Future;
  * there; callers must check. A factor larger than 2³¹ − 1 doubles throws {@link
  * IllegalStateException}.
  *
+ * <p><b>Cancellation.</b> {@link #factor(double[], double, Progress)} and {@link #solve(double[],
+ * double[], Progress)} ask their {@link Progress} whether to go on after about every {@value
+ * #CHECK_WORK} multiply-adds (a few milliseconds; inside large supernodes too, between updates and
+ * between panels), always on the calling thread (worker threads only read a flag the caller sets),
+ * and throw {@link CancellationException} when it says stop; the factor is then unusable until the
+ * next complete {@link #factor}. The checks never change the arithmetic: a factorisation that is not
+ * cancelled gives the same bits as one without a progress.
+ *
  * <p>Not thread-safe: one factor, one caller. The symbolic phase is O(nnz(L)/9) time; the numeric
  * phase O(Σ_j |L_{*j}|²) flops, see {@link #flops()}.
  */
 public final class SparseCholesky {
 
     private static final int PANEL = 32;
+
+    /** Multiply-adds between two cancellation checks (about 1–5 ms on one core). */
+    static final long CHECK_WORK = 1L << 22;
+
+    /** How often the caller thread polls its progress while worker threads factor subtrees (ms). */
+    private static final long POLL_MS = 20;
 
     /** Whether {@link Math#fma} is a hardware instruction in this JVM (HotSpot's UseFMA flag). */
     private static final boolean HARDWARE_FMA = hardwareFma();
@@ -103,14 +123,44 @@ public final class SparseCholesky {
         this.taskEnd = tasks[1];
     }
 
-    /** Scratch of one factoring thread. */
+    /**
+     * Scratch of one factoring thread, with its cancellation point: the caller's workspace asks the
+     * progress, a worker's reads the stop flag the caller sets.
+     */
     private static final class Workspace {
         final int[] relRow;
         final double[] acc = new double[16];
         int deficientCount;
         int[] deficient = new int[8];
+        /** The caller's progress (caller thread), or null in a worker. */
+        Progress progress;
+        /** Set by the caller to stop the workers (worker threads), or null in the caller's workspace. */
+        AtomicBoolean stop;
+        /** Work since the last check (multiply-adds). */
+        long work;
+        /** Columns factored, for the progress: the caller's own plus the workers' (shared counter). */
+        long columns;
+        AtomicLong sharedColumns;
+        long total;
 
         Workspace(int nDof) { relRow = new int[nDof]; }
+
+        /** Counts {@code w} multiply-adds; every {@link #CHECK_WORK} of them, stops if cancelled. */
+        void work(long w) {
+            work += w;
+            if (work >= CHECK_WORK) {
+                work = 0;
+                check();
+            }
+        }
+
+        void check() {
+            if (stop != null) {
+                if (stop.get()) throw new CancellationException("cancelled");
+            } else if (progress != null) {
+                progress.check(columns + (sharedColumns == null ? 0 : sharedColumns.get()), total);
+            }
+        }
 
         void addDeficient(int newDof) {
             if (deficientCount == deficient.length) deficient = Arrays.copyOf(deficient, 2 * deficient.length);
@@ -533,7 +583,23 @@ public final class SparseCholesky {
      * @return the deficient unknowns (original numbering, ascending); empty when the matrix is
      *         positive definite to the tolerance
      */
-    public int[] factor(double[] values, double pivotRelative) {
+    public int[] factor(double[] values, double pivotRelative) { return factor(values, pivotRelative, Progress.NONE); }
+
+    /**
+     * As {@link #factor(double[], double)}, reporting the columns factored of {@link #size()} to
+     * {@code progress} (on the calling thread) and stopping when it says so.
+     *
+     * @throws CancellationException when {@code progress} returns false; the factor is then
+     *         unusable until the next complete factorisation
+     */
+    public int[] factor(double[] values, double pivotRelative, Progress progress) {
+        Workspace main = mainWorkspace;
+        main.progress = progress;
+        main.total = nDof;
+        main.columns = 0;
+        main.work = 0;
+        main.sharedColumns = null;
+        main.check();
         Arrays.fill(lx, 0.0);
         for (int p = 0; p < aToL.length; p++) {
             int q = aToL[p];
@@ -548,38 +614,63 @@ public final class SparseCholesky {
                 th.setDaemon(true);
                 return th;
             });
+            AtomicBoolean stop = new AtomicBoolean();
+            AtomicLong shared = new AtomicLong();
+            main.sharedColumns = shared;
             try {
                 java.util.List<Future<Workspace>> fs = new java.util.ArrayList<>();
                 for (int i = 0; i < taskFirst.length; i++) {
                     final int f = taskFirst[i], e = taskEnd[i];
                     fs.add(pool.submit(() -> {
                         Workspace w = new Workspace(nDof);
-                        for (int t = f; t < e; t++) factorSupernode(t, w, pivotRelative);
+                        w.stop = stop;
+                        for (int t = f; t < e; t++) {
+                            factorSupernode(t, w, pivotRelative);
+                            shared.addAndGet(superFirst[t + 1] - superFirst[t]);
+                        }
                         return w;
                     }));
                 }
                 for (Future<Workspace> fu : fs) {
-                    Workspace w = fu.get();
+                    Workspace w;
+                    while (true) {
+                        try {
+                            w = fu.get(POLL_MS, TimeUnit.MILLISECONDS);
+                            break;
+                        } catch (TimeoutException slow) {
+                            main.check();
+                        }
+                    }
                     for (int i = 0; i < w.deficientCount; i++) mainWorkspace.addDeficient(w.deficient[i]);
                 }
             } catch (InterruptedException ex) {
                 Thread.currentThread().interrupt();
                 throw new IllegalStateException("factorisation interrupted", ex);
             } catch (java.util.concurrent.ExecutionException ex) {
+                if (ex.getCause() instanceof CancellationException c) throw c;
                 throw new IllegalStateException("factorisation failed", ex.getCause());
             } finally {
+                stop.set(true);
                 pool.shutdownNow();
             }
+            main.columns = shared.get();
+            main.sharedColumns = null;
             boolean[] doneSet = new boolean[nSuper];
             for (int i = 0; i < taskFirst.length; i++) for (int t = taskFirst[i]; t < taskEnd[i]; t++) doneSet[t] = true;
-            for (int t = 0; t < nSuper; t++) if (!doneSet[t]) factorSupernode(t, mainWorkspace, pivotRelative);
+            for (int t = 0; t < nSuper; t++) if (!doneSet[t]) factorSupernodeCounted(t, main, pivotRelative);
             done = nSuper;
         }
-        for (int t = done; t < nSuper; t++) factorSupernode(t, mainWorkspace, pivotRelative);
+        for (int t = done; t < nSuper; t++) factorSupernodeCounted(t, main, pivotRelative);
+        main.check();
         int[] out = new int[mainWorkspace.deficientCount];
         for (int i = 0; i < out.length; i++) out[i] = perm[mainWorkspace.deficient[i]];
         Arrays.sort(out);
         return out;
+    }
+
+    private void factorSupernodeCounted(int t, Workspace w, double pivotRelative) {
+        factorSupernode(t, w, pivotRelative);
+        w.columns += superFirst[t + 1] - superFirst[t];
     }
 
     private void factorSupernode(int t, Workspace w, double pivotRelative) {
@@ -587,7 +678,11 @@ public final class SparseCholesky {
         int base = rowPtr[t];
         int nr = rowPtr[t + 1] - base;
         for (int r = 0; r < nr; r++) relRow[rowIdx[base + r]] = r;
-        for (int u = updPtr[t]; u < updPtr[t + 1]; u++) applyUpdate(updSrc[u], updP1[u], updP2[u], t, w);
+        for (int u = updPtr[t]; u < updPtr[t + 1]; u++) {
+            int d = updSrc[u];
+            applyUpdate(d, updP1[u], updP2[u], t, w);
+            w.work((long) (rowPtr[d + 1] - rowPtr[d] - updP1[u]) * (updP2[u] - updP1[u]) * (superFirst[d + 1] - superFirst[d]));
+        }
         factorDense(t, w, pivotRelative);
     }
 
@@ -634,6 +729,7 @@ public final class SparseCholesky {
         int first = superFirst[t];
         for (int j0 = 0; j0 < nc; j0 += PANEL) {
             int j1 = Math.min(j0 + PANEL, nc);
+            w.work((long) (nr - j0) * (j1 - j0) * (j0 + PANEL));
             if (j0 > 0) {
                 for (int jb = j0; jb < j1; jb += 4) {
                     int bn = Math.min(4, j1 - jb);
@@ -745,12 +841,28 @@ public final class SparseCholesky {
      * Solves {@code K x = b} with the current factor (original numbering). {@code b} and {@code x}
      * may be the same array. Allocation-free.
      */
-    public void solve(double[] b, double[] xOut) {
+    public void solve(double[] b, double[] xOut) { solve(b, xOut, Progress.NONE); }
+
+    /**
+     * As {@link #solve(double[], double[])}, asking {@code progress} whether to go on about every
+     * {@value #CHECK_WORK} multiply-adds; it sees the supernodes swept of {@code 2 × supernodes()}
+     * (forward, then backward).
+     * Allocation-free.
+     *
+     * @throws CancellationException when {@code progress} returns false ({@code xOut} is then undefined)
+     */
+    public void solve(double[] b, double[] xOut, Progress progress) {
         final double[] y = work;
         final double[] l = lx;
+        long since = 0;
         for (int i = 0; i < nDof; i++) y[i] = b[perm[i]];
         for (int t = 0; t < nSuper; t++) {
             int f = superFirst[t], nc = superFirst[t + 1] - f, base = rowPtr[t], nr = rowPtr[t + 1] - base, off = lOff[t];
+            since += (long) nr * nc;
+            if (since >= CHECK_WORK) {
+                since = 0;
+                progress.check(t, 2L * nSuper);
+            }
             for (int c = 0; c < nc; c++) {
                 int rc = off + c * nc;
                 double s = y[f + c];
@@ -766,6 +878,11 @@ public final class SparseCholesky {
         }
         for (int t = nSuper - 1; t >= 0; t--) {
             int f = superFirst[t], nc = superFirst[t + 1] - f, base = rowPtr[t], nr = rowPtr[t + 1] - base, off = lOff[t];
+            since += (long) nr * nc;
+            if (since >= CHECK_WORK) {
+                since = 0;
+                progress.check(2L * nSuper - t, 2L * nSuper);
+            }
             for (int r = nc; r < nr; r++) {
                 int rr = off + r * nc;
                 double yr = y[rowIdx[base + r]];

@@ -1,6 +1,7 @@
 package org.phaseframe.structure;
 
 import java.util.Arrays;
+import org.phaseframe.geom.Progress;
 
 /**
  * The global stiffness system {@code K u = f} of a frame by the direct stiffness method: member
@@ -16,6 +17,14 @@ import java.util.Arrays;
  * {@code 3i + a}. {@link #assemble}, {@link #factor}, {@link #solve} and the force recovery do not
  * allocate (the factorisation allocates its thread pool when run on several threads). Not
  * thread-safe.
+ *
+ * <p>Cancellation: the constructor, {@link #assemble}, {@link #factor} and {@link #solve} have
+ * overloads taking a {@link Progress}; they ask it whether to go on at a cheap granularity (between
+ * the symbolic phases, every {@value #CHECK_MEMBERS} members of the assembly, about every {@value
+ * SparseCholesky#CHECK_WORK} multiply-adds of the factorisation and solves) and throw {@link
+ * java.util.concurrent.CancellationException} when it says stop; a cancelled system must be
+ * assembled and factored again before it is solved. Without a progress, or when not cancelled, the
+ * results are bit for bit those of the plain methods.
  *
  * <p>Failure: {@link #factor} throws {@link UnstableFrameException} naming the nodes of every
  * deficient pivot; {@link #solve} throws {@link IllegalStateException} when the backward error
@@ -45,7 +54,18 @@ public final class StiffnessSystem {
     /**
      * @param threads threads for the numeric factorisation (≥ 1)
      */
-    public StiffnessSystem(Frame frame, int threads) {
+    public StiffnessSystem(Frame frame, int threads) { this(frame, threads, Progress.NONE); }
+
+    /** Members assembled between two cancellation checks. */
+    static final int CHECK_MEMBERS = 8192;
+
+    /**
+     * As {@link #StiffnessSystem(Frame, int)}, reporting the symbolic phases done of 3 (pattern,
+     * ordering, symbolic factorisation) and stopping between them when {@code progress} says so.
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     */
+    public StiffnessSystem(Frame frame, int threads, Progress progress) {
         this.frame = frame;
         this.tol = frame.tolerances();
         this.n = frame.nodeCount();
@@ -171,8 +191,11 @@ public final class StiffnessSystem {
                 }
             }
         }
+        progress.check(1, 3);
         int[] order = NestedDissection.order(nSv, svXyz, svPtr, svAdj);
+        progress.check(2, 3);
         cholesky = SparseCholesky.analyse(nSv, svDofs, svPtr, svAdj, order, csrPtr, csrCol, threads);
+        progress.check(3, 3);
         rhs = new double[nDof];
         sol = new double[nDof];
         res = new double[nDof];
@@ -193,7 +216,17 @@ public final class StiffnessSystem {
     public double lastBackwardError() { return lastBackwardError; }
 
     /** Assembles K for the given member areas (one per member; hidden members ignored). */
-    public void assemble(double[] areas) {
+    public void assemble(double[] areas) { assemble(areas, Progress.NONE); }
+
+    /**
+     * As {@link #assemble(double[])}, reporting the members done of all and asking {@code progress}
+     * every {@value #CHECK_MEMBERS} members whether to go on.
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false (K is
+     *         then incomplete: assemble again)
+     */
+    public void assemble(double[] areas, Progress progress) {
+        factored = false;
         if (areas.length != m) throw new IllegalArgumentException("need " + m + " areas, got " + areas.length);
         Arrays.fill(values, 0.0);
         int[] ends = frame.endsArray();
@@ -202,6 +235,7 @@ public final class StiffnessSystem {
         boolean[] hidden = frame.hiddenArray();
         double youngs = frame.material().youngsModulus();
         for (int e = 0; e < m; e++) {
+            if (e % CHECK_MEMBERS == 0) progress.check(e, m);
             if (hidden[e]) continue;
             int a = ends[2 * e], b = ends[2 * e + 1];
             double l = len[e];
@@ -233,8 +267,19 @@ public final class StiffnessSystem {
      *
      * @throws UnstableFrameException naming the nodes of every near-zero pivot
      */
-    public void factor() throws UnstableFrameException {
-        int[] deficient = cholesky.factor(values, tol.pivotRelative());
+    public void factor() throws UnstableFrameException { factor(Progress.NONE); }
+
+    /**
+     * As {@link #factor()}, reporting the columns factored of {@link #unknowns()} to {@code progress}
+     * and stopping when it says so ({@link SparseCholesky#factor(double[], double, Progress)}).
+     *
+     * @throws UnstableFrameException naming the nodes of every near-zero pivot
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false (factor
+     *         again before solving)
+     */
+    public void factor(Progress progress) throws UnstableFrameException {
+        factored = false;
+        int[] deficient = cholesky.factor(values, tol.pivotRelative(), progress);
         if (deficient.length > 0) {
             int[] ids = new int[deficient.length];
             int c = 0;
@@ -257,13 +302,22 @@ public final class StiffnessSystem {
      * axes are ignored, they go straight into the reactions). Writes {@code u} ({@code 3n}; zero on
      * supported axes). One step of iterative refinement; checks the backward error.
      */
-    public void solve(double[] f, double[] u) {
+    public void solve(double[] f, double[] u) { solve(f, u, Progress.NONE); }
+
+    /**
+     * As {@link #solve(double[], double[])}, asking {@code progress} whether to go on during the
+     * triangular solves ({@link SparseCholesky#solve(double[], double[], Progress)}).
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     *         ({@code u} is then untouched)
+     */
+    public void solve(double[] f, double[] u, Progress progress) {
         if (!factored) throw new IllegalStateException("factor() must succeed before solve()");
         for (int i = 0; i < 3 * n; i++) if (dofOf[i] >= 0) rhs[dofOf[i]] = f[i];
-        cholesky.solve(rhs, sol);
+        cholesky.solve(rhs, sol, progress);
         double err = backwardError();
         if (err > 1e-3 * tol.residualRelative()) {
-            cholesky.solve(res, res);
+            cholesky.solve(res, res, progress);
             for (int d = 0; d < nDof; d++) sol[d] += res[d];
             err = backwardError();
         }
