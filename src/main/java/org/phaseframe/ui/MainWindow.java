@@ -292,30 +292,27 @@ final class MainWindow {
 
     /** The analysis running, or null (FX thread only). */
     private Task<?> analysing;
+    /** Analyses whose work is still running on a background thread (a cancelled one stops within milliseconds). */
+    private final java.util.concurrent.atomic.AtomicInteger analysesRunning = new java.util.concurrent.atomic.AtomicInteger();
 
     /**
      * Analyse: takes the solid's frame between two steps, then off the FX and simulation threads runs
      * a linear analysis under the default load model of {@code fill} (self-weight, ULS 1.35 G, SLS 1.0 G)
-     * with a progress dialog and Cancel; the members are then drawn by utilisation and the status bar
-     * gives the legend. Cancel drops the result (the solver itself cannot be stopped part way; it
-     * finishes on its daemon thread and is discarded) and leaves the view as it was. An unstable or
-     * invalid frame is a one-line dialog naming the nodes. Call on the FX thread.
+     * with a progress dialog (frame taken 1 %, symbolic phase to 10 %, then the factorisation column by
+     * column and the solves to 100 %) and Cancel; the members are then drawn by utilisation and the status bar gives the
+     * legend. Cancel drops the result and stops the work within a few milliseconds, also in the middle
+     * of the factorisation ({@link org.phaseframe.structure.Analysis#run(java.util.List, java.util.List,
+     * Progress)}); the view stays as it was. An unstable or invalid frame is a one-line dialog naming
+     * the nodes. Call on the FX thread.
      */
     Task<?> analyse() {
-        record Done(Snapshot.Utilisation utilisation, int epoch) {}
-        Task<Done> t = background("Analysing the solid", progress -> {
-            SimDriver.SolidFrame sf = driver.solidFrame().get();
-            if (!progress.update(1, 3)) throw new java.util.concurrent.CancellationException();
-            org.phaseframe.structure.Frame f = sf.frame();
-            org.phaseframe.app.LoadModel loads = org.phaseframe.app.LoadModel.selfWeight();
-            // One solver thread: the simulation and the FX thread keep the other core.
-            org.phaseframe.structure.AnalysisResult r = new org.phaseframe.structure.Analysis(f, 1).run(loads.cases(f), loads.combinations());
-            if (!progress.update(2, 3)) throw new java.util.concurrent.CancellationException();
-            double[] u = r.envelope().maxUtilisation();
-            if (u == null) throw new IllegalStateException("the analysis checked no member (no sections)");
-            float[] per = new float[f.memberCount()];
-            for (int m = 0; m < per.length; m++) per[m] = (float) u[m];
-            return new Done(new Snapshot.Utilisation(per, r.maxUtilisation(), r.envelope().maxDisplacement()), sf.epoch());
+        Task<Analysed> t = background("Analysing the solid", progress -> {
+            analysesRunning.incrementAndGet();
+            try {
+                return analysed(progress);
+            } finally {
+                analysesRunning.decrementAndGet();
+            }
         }, d -> {
             analysing = null;
             driver.showUtilisation(d.utilisation(), d.epoch());
@@ -332,6 +329,28 @@ final class MainWindow {
         analysing = t;
         panel.analyse.setDisable(true);
         return t;
+    }
+
+    /** Number of analyses whose background work has not ended yet (any thread; for tests). */
+    int analysesRunning() { return analysesRunning.get(); }
+
+    /** An analysis's utilisations and the epoch of the springs it analysed. */
+    private record Analysed(Snapshot.Utilisation utilisation, int epoch) {}
+
+    /** The work of {@link #analyse}, on its background thread; stops (CancellationException) when {@code progress} says so. */
+    private Analysed analysed(Progress progress) throws Exception {
+        SimDriver.SolidFrame sf = driver.solidFrame().get();
+        progress.check(1, 100);
+        org.phaseframe.structure.Frame f = sf.frame();
+        org.phaseframe.app.LoadModel loads = org.phaseframe.app.LoadModel.selfWeight();
+        // One solver thread: the simulation and the FX thread keep the other core.
+        org.phaseframe.structure.Analysis analysis = new org.phaseframe.structure.Analysis(f, 1, progress.within(1, 10, 100));
+        org.phaseframe.structure.AnalysisResult r = analysis.run(loads.cases(f), loads.combinations(), progress.within(10, 100, 100));
+        double[] u = r.envelope().maxUtilisation();
+        if (u == null) throw new IllegalStateException("the analysis checked no member (no sections)");
+        float[] per = new float[f.memberCount()];
+        for (int m = 0; m < per.length; m++) per[m] = (float) u[m];
+        return new Analysed(new Snapshot.Utilisation(per, r.maxUtilisation(), r.envelope().maxDisplacement()), sf.epoch());
     }
 
     /** Cancels the running analysis, if any (the Cancel button of its progress dialog). FX thread. */

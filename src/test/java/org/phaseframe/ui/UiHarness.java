@@ -58,6 +58,28 @@ final class UiHarness {
         return m;
     }
 
+    /**
+     * Starts afresh on the sample torus as the app does at start-up: the volume imported again (a new
+     * run, paused, in the gas), with {@code supports} the bottom 4 % of its vertices as supports, and
+     * {@code particles} emitted; waits until the snapshot shows them.
+     */
+    static void resetSample(MainWindow m, boolean supports, int particles) throws Exception {
+        SimDriver d = m.driver();
+        VolumeModel before = d.latest().volume();
+        javafx.concurrent.Task<?> t = fxGet(() -> m.importVolume(Path.of("resources/meshes/torus.obj"), false, false));
+        await("the torus is imported again", () -> {
+            try {
+                return fxGet(t::isDone);
+            } catch (Exception e) {
+                throw new AssertionError(e);
+            }
+        }, 60);
+        await("the new run is shown", () -> d.latest().volume() != null && d.latest().volume() != before, 30);
+        if (supports) d.fixedFromVertices(0.04, true);
+        d.emit(particles);
+        await("the particles are emitted", () -> d.latest().n() >= particles, 60);
+    }
+
     static AppOptions options(String mesh, int particles, int w, int h) {
         return new AppOptions(false, Path.of("resources/meshes/" + mesh + ".obj"), null, particles, w, h, true, 1);
     }
