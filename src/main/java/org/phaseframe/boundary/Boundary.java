@@ -1,6 +1,7 @@
 package org.phaseframe.boundary;
 
 import java.util.concurrent.atomic.AtomicLong;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.geom.Tolerances;
 
 /**
@@ -108,7 +109,20 @@ public final class Boundary {
      *         3, holds a NaN or infinite coordinate, or an index outside the vertex range; or when
      *         there are no faces
      */
-    public static Boundary build(double[] xyz, int[] tri, Tolerances tol) {
+    public static Boundary build(double[] xyz, int[] tri, Tolerances tol) { return build(xyz, tri, tol, Progress.NONE); }
+
+    /** Stages {@link #build(double[], int[], Tolerances, Progress)} reports: the BVH, the grid, the grid's cells classified. */
+    public static final int BUILD_STAGES = 3;
+
+    /**
+     * As {@link #build(double[], int[], Tolerances)}, reporting the stages done of {@link
+     * #BUILD_STAGES} and asking {@code progress} whether to go on at a cheap granularity inside
+     * each (every 1,024 BVH nodes, 4,096 faces of a grid pass, 65,536 grid cells classified).
+     *
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false
+     *         (nothing is kept)
+     */
+    public static Boundary build(double[] xyz, int[] tri, Tolerances tol, Progress progress) {
         if (xyz == null || tri == null || tol == null) throw new IllegalArgumentException("null argument");
         if (xyz.length % 3 != 0) throw new IllegalArgumentException("xyz length " + xyz.length + " is not a multiple of 3");
         if (tri.length % 3 != 0) throw new IllegalArgumentException("tri length " + tri.length + " is not a multiple of 3");
@@ -125,7 +139,7 @@ public final class Boundary {
             }
         }
         BvhBuilder builder = new BvhBuilder(xyz, tri, tol);
-        Bvh tree = builder.build();
+        Bvh tree = builder.build(progress);
         return new Boundary(tol, tree, builder.volume);
     }
 

@@ -82,10 +82,10 @@ final class Bvh {
     }
 
     /** Attaches the occupancy grid (build time, once) and classifies its face-free cells. */
-    void attach(OccupancyGrid g) {
+    void attach(OccupancyGrid g, org.phaseframe.geom.Progress progress) {
         if (grid != null) throw new IllegalStateException("grid already attached");
         grid = g;
-        g.classifyClearCells(this);
+        g.classifyClearCells(this, progress);
     }
 
     OccupancyGrid grid() { return grid; }

@@ -1,6 +1,7 @@
 package org.phaseframe.boundary;
 
 import java.util.Arrays;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.geom.Tolerances;
 
 /**
@@ -58,7 +59,12 @@ final class BvhBuilder {
         }
     }
 
-    Bvh build() {
+    /** The build's progress (cancellation point every 1,024 nodes). */
+    private Progress progress = Progress.NONE;
+
+    Bvh build(Progress progress) {
+        this.progress = progress;
+        progress.check(0, Boundary.BUILD_STAGES);
         int root = newNode();
         int m = chooseSplit(0, nf, 1);
         if (m < 0) {
@@ -121,11 +127,16 @@ final class BvhBuilder {
         double slack = Math.max(tol.weld(), 64 * Watertight.U * maxAbs);
         volume = vol;
         Bvh tree = new Bvh(nf, td, cen, idx, fb, nodes, maxDepth, root6, slack);
-        tree.attach(OccupancyGrid.build(root6, td, nf, pad, tree.maxAbs, tol));
+        progress.check(1, Boundary.BUILD_STAGES);
+        OccupancyGrid grid = OccupancyGrid.build(root6, td, nf, pad, tree.maxAbs, tol, progress.within(1, 2, Boundary.BUILD_STAGES));
+        progress.check(2, Boundary.BUILD_STAGES);
+        tree.attach(grid, progress.within(2, 3, Boundary.BUILD_STAGES));
+        progress.check(3, Boundary.BUILD_STAGES);
         return tree;
     }
 
     int newNode() {
+        if ((nodes & 1023) == 1023) progress.check(0, Boundary.BUILD_STAGES);
         if (12 * (nodes + 1) > bb.length) {
             bb = Arrays.copyOf(bb, 2 * bb.length);
             link = Arrays.copyOf(link, 2 * link.length);

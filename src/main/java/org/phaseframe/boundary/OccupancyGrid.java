@@ -1,6 +1,7 @@
 package org.phaseframe.boundary;
 
 import java.util.Arrays;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.geom.Tolerances;
 
 /**
@@ -79,7 +80,7 @@ final class OccupancyGrid {
      * cells), cubic cells. A cell is marked when a face's box, padded by {@code pad}, overlaps it
      * and the face's plane passes within pad of it (a conservative triangle-cell test).
      */
-    static OccupancyGrid build(double[] root, double[] td, int nf, double pad, double maxAbs, Tolerances tol) {
+    static OccupancyGrid build(double[] root, double[] td, int nf, double pad, double maxAbs, Tolerances tol, Progress progress) {
         double ex = root[3] - root[0], ey = root[4] - root[1], ez = root[5] - root[2];
         double floor = GRID_FLAT_FLOOR * Math.max(ex, Math.max(ey, ez)); // sizing only: flat boxes still get cells
         double vol = Math.max(ex, floor) * Math.max(ey, floor) * Math.max(ez, floor);
@@ -103,6 +104,7 @@ final class OccupancyGrid {
                 fillPos = Arrays.copyOf(cellStart, cellStart.length - 1);
             }
             for (int s = 0; s < nf; s++) {
+                if ((s & 4095) == 0) progress.check(pass * (long) nf + s, 3L * nf);
                 int o = Bvh.TS * s + Bvh.TV;
                 double mnx = Double.POSITIVE_INFINITY, mny = mnx, mnz = mnx, mxx = Double.NEGATIVE_INFINITY, mxy = mxx, mxz = mxx;
                 for (int v = 0; v < 3; v++) {
@@ -177,11 +179,13 @@ final class OccupancyGrid {
      * surface (no face comes within weld of any of its cells), so one robust {@link Boundary#contains}
      * ray cast from one cell centre per component classifies all of it. Build time only.
      */
-    void classifyClearCells(Bvh bvh) {
+    void classifyClearCells(Bvh bvh, Progress progress) {
         int cells = nx * ny * nz;
         boolean[] seen = new boolean[cells];
         int[] queue = new int[cells];
+        long visited = 0;
         for (int c0 = 0; c0 < cells; c0++) {
+            if ((c0 & 0xFFFF) == 0) progress.check(visited, cells);
             int i0 = c0 % nx, j0 = (c0 / nx) % ny, k0 = c0 / (nx * ny);
             if (seen[c0] || bit(surf, cellBit(i0, j0, k0))) continue;
             boolean in = bvh.containsByRay(x0g + (i0 + 0.5) * h, y0g + (j0 + 0.5) * h, z0g + (k0 + 0.5) * h);
@@ -190,6 +194,7 @@ final class OccupancyGrid {
             seen[c0] = true;
             while (head < tail) {
                 int c = queue[head++];
+                if ((++visited & 0xFFFF) == 0) progress.check(visited, cells);
                 int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
                 if (in) {
                     int b = cellBit(i, j, k);

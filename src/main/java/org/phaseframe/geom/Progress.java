@@ -30,13 +30,14 @@ public interface Progress {
 
     /**
      * This progress seen by a part of the operation that covers {@code [from, to]} of {@code total}:
-     * the part's own {@code (done, partTotal)} is reported as {@code from + (to − from) · done /
-     * partTotal} of {@code total} ({@code from} while the part's total is unknown). Cancellation
+     * the part's own {@code (done, partTotal)} is reported as {@code from + ⌊(to − from) · done /
+     * partTotal⌋} of {@code total} ({@code from} while the part's total is unknown). Cancellation
      * passes through unchanged.
      */
     default Progress within(long from, long to, long total) {
         Progress outer = this;
         return (done, partTotal) -> outer.update(
-                partTotal > 0 ? from + Math.round((double) (to - from) * Math.min(done, partTotal) / partTotal) : from, total);
+                partTotal > 0 ? from + (long) Math.floor((double) (to - from) * Math.max(0, Math.min(done, partTotal)) / partTotal) : from,
+                total);
     }
 }

@@ -36,12 +36,14 @@ record VolumeModel(Path file, Mesh mesh, Boundary boundary, SurfaceContact conta
      * Loads and checks {@code file} (the mesh doctor; with {@code repair}, its repairs) and builds the
      * boundary, reporting each finished stage as {@code (stage, LOAD_STAGES)}.
      *
-     * @throws java.util.concurrent.CancellationException when {@code progress} returns false, at the
-     *         end of the stage running (the boundary build of a 60,000-face mesh is the longest, about 1 s)
+     * @throws java.util.concurrent.CancellationException when {@code progress} returns false: at the
+     *         end of the stage running, and within the boundary build (the longest stage, about 1 s on
+     *         a 60,000-face mesh) every few milliseconds
      */
     static VolumeModel load(Path file, boolean repair, Progress progress) throws BadInputException {
         VolumeLoader.Loaded v = VolumeLoader.load(file, repair, (done, total) -> progress.update(done, LOAD_STAGES));
-        Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
+        Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances(),
+                progress.within(VolumeLoader.STAGES, VolumeLoader.STAGES + 1, LOAD_STAGES));
         VolumeLoader.stage(progress, VolumeLoader.STAGES + 1, LOAD_STAGES);
         SurfaceContact c = new SurfaceContact(v.mesh(), b);
         VolumeLoader.stage(progress, LOAD_STAGES, LOAD_STAGES);

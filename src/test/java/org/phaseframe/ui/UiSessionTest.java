@@ -20,6 +20,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.phaseframe.io.Session;
 import org.phaseframe.io.SessionFile;
+import org.phaseframe.io.VolumeLoader;
 import org.phaseframe.sim.Particles;
 import org.phaseframe.sim.State;
 
@@ -138,6 +139,31 @@ class UiSessionTest {
         await("the background work stops", () -> Thread.getAllStackTraces().keySet().stream()
                 .noneMatch(th -> th.getName().equals("phaseframe-background") && th.isAlive()), 30);
         Thread.sleep(300);
+        assertSame(current, d.latest().volume(), "the current volume stays");
+    }
+
+    @Test
+    void cancellingDuringTheBoundaryBuildStopsWithinIt() throws Exception {
+        SimDriver d = w.driver();
+        VolumeModel current = d.latest().volume();
+        double boundaryStage = (double) VolumeLoader.STAGES / VolumeModel.LOAD_STAGES;
+        double afterBoundary = (VolumeLoader.STAGES + 1.0) / VolumeModel.LOAD_STAGES;
+        Task<?> t = fxGet(() -> {
+            Task<?> x = w.importVolume(Path.of("resources/meshes/hammer.obj"), false, false);
+            // Cancel as soon as the mesh doctor is done: the boundary build of the 60,000 faces runs.
+            x.progressProperty().addListener((o, a, b) -> {
+                if (b.doubleValue() >= boundaryStage - 1e-9) x.cancel();
+            });
+            return x;
+        });
+        await("the import is cancelled", () -> done(t), 60);
+        assertTrue(fxGet(t::isCancelled), "cancelled, not " + fxGet(t::getState));
+        await("the background work stops", () -> Thread.getAllStackTraces().keySet().stream()
+                .noneMatch(th -> th.getName().equals("phaseframe-background") && th.isAlive()), 30);
+        Thread.sleep(300); // the last progress report reaches the FX thread
+        double last = fxGet(t::getProgress);
+        assertTrue(last >= boundaryStage - 1e-9 && last < afterBoundary - 1e-9,
+                "stopped inside the boundary build, not at its end: progress " + last);
         assertSame(current, d.latest().volume(), "the current volume stays");
     }
 
