@@ -33,6 +33,8 @@ final class ControlPanel extends VBox {
     final Button freezeThaw = new Button("Freeze-thaw ×N"), pause = new Button("Pause"), step = new Button("Step");
     /** Analyse the solid (its action is set by the window, which runs it in the background); enabled in the solid only. */
     final Button analyse = new Button("Analyse");
+    /** Optimise the liquid's frame (as {@code fill} does before freezing); "Stop optimising" while it runs; enabled in the liquid. */
+    final Button optimise = new Button("Optimise frame");
     final Button emit = new Button("Emit"), deleteSelected = new Button("Delete selected"), deleteRandom = new Button("Delete N at random");
     final Button fromVertices = new Button("From volume vertices"), fromFile = new Button("From supports file…"), release = new Button("Release all fixed");
     final ToggleButton placeFixed = new ToggleButton("Place on surface (click)");
@@ -66,6 +68,12 @@ final class ControlPanel extends VBox {
         step.setTooltip(tip("Pause and run one single step of the current state."));
         analyse.setTooltip(tip("Analyse the solid's frame (linear, self-weight as fill: ULS 1.35 G, SLS 1.0 G) and colour the members by utilisation: green 0, yellow 1, red above 1."));
         analyse.setDisable(true);
+        optimise.setTooltip(tip("Optimise the liquid's frame as the headless fill does before freezing: ODT smoothing of the interior particles, then perturbation of the slivers (pauses the liquid; press again to stop and keep what is done)."));
+        optimise.setDisable(true);
+        optimise.setOnAction(e -> {
+            if (driver.optimising()) driver.stopOptimising();
+            else driver.optimiseFrame();
+        });
         gas.setOnAction(e -> driver.setState(State.GAS));
         liquid.setOnAction(e -> driver.setState(State.LIQUID));
         solid.setOnAction(e -> driver.setState(State.SOLID));
@@ -75,7 +83,7 @@ final class ControlPanel extends VBox {
         iterations.setPrefWidth(70);
         iterations.setTooltip(tip("N: number of freeze-thaw iterations"));
         for (Button b : new Button[] {gas, liquid, solid}) b.setPrefWidth(80);
-        FlowPane states = new FlowPane(6, 6, gas, liquid, solid, pause, step, freezeThaw, iterations, analyse);
+        FlowPane states = new FlowPane(6, 6, gas, liquid, solid, pause, step, freezeThaw, iterations, analyse, optimise);
         getChildren().add(section("State", states, true));
         change.setWrapText(true);
         change.setStyle("-fx-font-size: 11px;");

@@ -200,6 +200,9 @@ final class MainWindow {
                 t.freezeThawLeft() > 0 ? " | freeze-thaw " + (t.freezeThawDone() + 1) + "/" + (t.freezeThawDone() + t.freezeThawLeft()) : "",
                 t.message().isEmpty() ? "" : " | " + t.message()));
         panel.analyse.setDisable(analysing != null || t.state() != org.phaseframe.sim.State.SOLID);
+        boolean optimising = driver.optimising();
+        panel.optimise.setText(optimising ? "Stop optimising" : "Optimise frame");
+        panel.optimise.setDisable(!optimising && t.state() != org.phaseframe.sim.State.LIQUID);
         panel.pause.setText(t.running() ? "Pause" : "Resume");
     }
 

@@ -22,6 +22,7 @@ import org.phaseframe.io.ParticlesCsv;
 import org.phaseframe.io.Session;
 import org.phaseframe.io.SessionFile;
 import org.phaseframe.sim.Emitter;
+import org.phaseframe.sim.FrameOptimiser;
 import org.phaseframe.sim.FreezeThaw;
 import org.phaseframe.sim.GasParameters;
 import org.phaseframe.sim.LiquidParameters;
@@ -418,6 +419,70 @@ final class SimDriver {
             }
         });
         return done;
+    }
+
+    // ------------------------------------------------------------------ frame optimisation
+
+    /** Set by {@link #stopOptimising} (any thread): the optimisation ends after the pass it is in. */
+    private volatile boolean stopOptimising;
+    /** True from {@link #optimiseFrame} until the optimisation has ended (or was refused). */
+    private volatile boolean optimising;
+    private volatile FrameOptimiser.Result lastOptimisation;
+
+    /**
+     * Optimise frame, in the liquid: runs {@link FrameOptimiser} with the defaults of {@code fill}
+     * (ODT smoothing, then sliver perturbation) on the simulation thread, pass by pass. The run is
+     * paused first (further liquid steps would undo the optimisation); between two passes the
+     * panel's parameters are applied and a snapshot is published about every 100 ms, with the pass
+     * in the status line. It ends early, keeping the passes done, when {@link #stopOptimising} is
+     * called or any other command is queued (Pause, Solid…, which then runs). Refused (a status line)
+     * outside the liquid.
+     */
+    void optimiseFrame() {
+        stopOptimising = false;
+        optimising = true;
+        send(d -> {
+            try {
+                d.runOptimiser(FrameOptimiser.Parameters.defaults());
+            } finally {
+                optimising = false;
+            }
+        });
+    }
+
+    /** Ends a running frame optimisation after its current pass (any thread; returns at once). */
+    void stopOptimising() { stopOptimising = true; }
+
+    /** Whether a frame optimisation is queued or running (any thread). */
+    boolean optimising() { return optimising; }
+
+    /** What the last finished frame optimisation did, or null (any thread). */
+    FrameOptimiser.Result lastOptimisation() { return lastOptimisation; }
+
+    private void runOptimiser(FrameOptimiser.Parameters p) {
+        if (sim == null) return;
+        if (sim.state() != State.LIQUID) throw new IllegalStateException("optimise the frame in the liquid: press Liquid first");
+        running = false;
+        ftPhase = Phase.NONE;
+        ftLeft = 0;
+        long[] lastPublish = {System.nanoTime()};
+        FrameOptimiser.Result r = new FrameOptimiser(p).run(sim, (done, total) -> {
+            positionsVersion++;
+            message = "optimising the frame: pass " + done + " of at most " + total + " (Stop keeps what is done)";
+            checkpoint();
+            if (System.nanoTime() - lastPublish[0] > BATCH_NANOS) {
+                publish();
+                lastPublish[0] = System.nanoTime();
+            }
+            return !stopOptimising && !stopped && queue.isEmpty();
+        });
+        lastOptimisation = r;
+        positionsVersion++;
+        classifiedVersion = -1;
+        message = String.format(Locale.ROOT, "frame optimised%s: %d ODT passes, %d sliver rounds (%d moves kept, %d undone), slivers %d → %d; press Solid to freeze it",
+                stopOptimising || !queue.isEmpty() ? " (stopped early)" : "", r.smoothingPasses(), r.perturbationRounds(), r.movesKept(),
+                r.movesUndone(), r.sliversBefore(), r.sliversAfter());
+        dirty = true;
     }
 
     /** Puts {@code line} in the status bar's message. */
