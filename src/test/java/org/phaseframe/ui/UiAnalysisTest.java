@@ -55,6 +55,7 @@ class UiAnalysisTest {
         assertNull(d.latest().utilisation(), "a cancelled analysis never reaches the view");
         awaitFx("the status bar says it was cancelled", () -> w.statusText().contains("cancelled"));
 
+        String errorBefore = w.lastError(); // another test sharing the window may have shown one
         fx(() -> w.panel().analyse.fire());
         await("the analysis reaches the snapshot", () -> d.latest().utilisation() != null, 120);
         Snapshot s = d.latest();
@@ -68,7 +69,7 @@ class UiAnalysisTest {
         assertTrue(Double.isFinite(u.max()) && u.max() > 0, "max utilisation finite and > 0: " + u.max());
         assertEquals(u.max(), max, 1e-6 * u.max(), "the legend's maximum is the members' maximum");
         assertTrue(Double.isFinite(u.maxDisplacement()) && u.maxDisplacement() > 0, "max displacement: " + u.maxDisplacement());
-        assertTrue(w.lastError().isEmpty() || !w.lastError().startsWith("Analysis"), "no analysis error: " + w.lastError());
+        assertEquals(errorBefore, w.lastError(), "no analysis error");
         awaitFx("the status bar gives the legend", () -> w.statusText().contains("max utilisation"));
         System.err.println("status after analysis: " + fxGet(() -> w.statusText()));
         Thread.sleep(500);
