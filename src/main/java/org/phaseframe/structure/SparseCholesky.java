@@ -650,8 +650,11 @@ public final class SparseCholesky {
                 if (ex.getCause() instanceof CancellationException c) throw c;
                 throw new IllegalStateException("factorisation failed", ex.getCause());
             } finally {
+                // Workers still running (after a cancel or a failure) stop at their next check; wait for
+                // them, so that none writes into the factor after this call has returned.
                 stop.set(true);
                 pool.shutdownNow();
+                awaitWorkers(pool);
             }
             main.columns = shared.get();
             main.sharedColumns = null;
@@ -666,6 +669,19 @@ public final class SparseCholesky {
         for (int i = 0; i < out.length; i++) out[i] = perm[mainWorkspace.deficient[i]];
         Arrays.sort(out);
         return out;
+    }
+
+    /** Waits until every worker of {@code pool} has ended (each ends within one check of the stop flag). */
+    private static void awaitWorkers(ExecutorService pool) {
+        boolean interrupted = false;
+        while (true) {
+            try {
+                if (pool.awaitTermination(1, TimeUnit.SECONDS)) break;
+            } catch (InterruptedException e) {
+                interrupted = true;
+            }
+        }
+        if (interrupted) Thread.currentThread().interrupt();
     }
 
     private void factorSupernodeCounted(int t, Workspace w, double pivotRelative) {

@@ -12,6 +12,7 @@ import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
+import org.phaseframe.geom.Progress;
 import org.phaseframe.structure.Analysis;
 import org.phaseframe.structure.AnalysisResult;
 import org.phaseframe.structure.Frame;
@@ -30,6 +31,8 @@ import org.phaseframe.structure.StiffnessSystem;
  *     dissection, symbolic and numeric factorisation, two load cases (self-weight and top loads).
  * <li>{@code refactorAndSolve}: numeric phase only (what a sizing loop repeats): assemble, factor,
  *     one solve.
+ * <li>{@code refactorAndSolveWatched}: the same with a {@link Progress} like the GUI's (a volatile
+ *     read per check, never cancelling): what the cancellation checks cost.
  * </ul>
  */
 @State(Scope.Benchmark)
@@ -64,6 +67,21 @@ public class TrussSolveBench {
     @Benchmark
     public AnalysisResult analyse() throws Exception {
         return new Analysis(frame, threads).run(cases, List.of());
+    }
+
+    private volatile boolean cancelled;
+    private long checks;
+    private final Progress watch = (done, total) -> {
+        checks++;
+        return !cancelled;
+    };
+
+    @Benchmark
+    public double[] refactorAndSolveWatched() throws Exception {
+        system.assemble(frame.areas(), watch);
+        system.factor(watch);
+        system.solve(f, u, watch);
+        return u;
     }
 
     @Benchmark
