@@ -39,9 +39,10 @@ import org.phaseframe.geom.Progress;
  * IllegalStateException}.
  *
  * <p><b>Cancellation.</b> {@link #factor(double[], double, Progress)} and {@link #solve(double[],
- * double[], Progress)} ask their {@link Progress} whether to go on after about every {@value
- * #CHECK_WORK} multiply-adds (a few milliseconds; inside large supernodes too, between updates and
- * between panels), always on the calling thread (worker threads only read a flag the caller sets),
+ * double[], Progress)} ask their {@link Progress} whether to go on every {@value #CHECK_WORK}
+ * multiply-adds of an estimate from the block sizes (which undercounts: one check per ≈ 10⁷ real
+ * multiply-adds, a few milliseconds, on the 28,431-unknown benchmark frame; inside large supernodes
+ * too, between updates and between panels), always on the calling thread (worker threads only read a flag the caller sets),
  * and throw {@link CancellationException} when it says stop; the factor is then unusable until the
  * next complete {@link #factor}. The checks never change the arithmetic: a factorisation that is not
  * cancelled gives the same bits as one without a progress.
@@ -53,7 +54,7 @@ public final class SparseCholesky {
 
     private static final int PANEL = 32;
 
-    /** Multiply-adds between two cancellation checks (about 1–5 ms on one core). */
+    /** Estimated multiply-adds between two cancellation checks (a few milliseconds on one core). */
     static final long CHECK_WORK = 1L << 22;
 
     /** How often the caller thread polls its progress while worker threads factor subtrees (ms). */
