@@ -20,8 +20,8 @@ import org.phaseframe.geom.Progress;
  *
  * <p>Cancellation: the constructor, {@link #assemble}, {@link #factor} and {@link #solve} have
  * overloads taking a {@link Progress}; they ask it whether to go on at a cheap granularity (between
- * the symbolic phases, every {@value #CHECK_MEMBERS} members of the assembly, about every {@value
- * SparseCholesky#CHECK_WORK} multiply-adds of the factorisation and solves) and throw {@link
+ * the symbolic phases, every {@value #CHECK_MEMBERS} members of the assembly, every few
+ * milliseconds of the factorisation and solves, see {@link SparseCholesky}) and throw {@link
  * java.util.concurrent.CancellationException} when it says stop; a cancelled system must be
  * assembled and factored again before it is solved. Without a progress, or when not cancelled, the
  * results are bit for bit those of the plain methods.
