@@ -10,6 +10,7 @@ import java.util.Map;
 import java.util.Set;
 import org.phaseframe.boundary.Boundary;
 import org.phaseframe.boundary.SurfaceContact;
+import org.phaseframe.delaunay.AdaptedFrame;
 import org.phaseframe.delaunay.FrameChecks;
 import org.phaseframe.delaunay.FrameQuality;
 import org.phaseframe.delaunay.Topology;
@@ -38,6 +39,7 @@ import org.phaseframe.structure.Combination;
 import org.phaseframe.structure.Frame;
 import org.phaseframe.structure.InvalidFrameException;
 import org.phaseframe.structure.LoadCase;
+import org.phaseframe.structure.WeakNodes;
 
 /**
  * {@code phaseframe fill VOLUME.obj --particles N --out DIR [options]}: the headless fill, a whole
@@ -185,31 +187,6 @@ final class FillCommand implements Main.Command {
         // The frame as designed: the support regions (with --support-radius), and, when it is sized or
         // drives the freeze-thaw, without the weak nodes a designer would not accept as joints.
         boolean design = size || strainFrom.equals("analysis");
-        int[] mechanismNodes = {0};
-        java.util.function.UnaryOperator<Frame> supportRule = f -> {
-            Frame g = f;
-            if (!Double.isNaN(supportRadius)) {
-                boolean[] s = org.phaseframe.structure.SupportRegions.select(f.positions(), supportPoints, supportRadius);
-                for (int i = 0; i < f.nodeCount(); i++) for (int ax = 0; ax < 3; ax++) s[3 * i + ax] |= f.supported(i, ax);
-                g = f.withSupports(s);
-            }
-            try {
-                if (design) g = org.phaseframe.structure.WeakNodes.prune(g, org.phaseframe.structure.WeakNodes.DEFAULT_MIN_BRACING).frame();
-                // A few generated nodes can be hinged to the rest (a mechanism no node shows by itself):
-                // they are no joints, so they leave the frame (reported), unless the mechanism is large.
-                mechanismNodes[0] = 0;
-                if (g.hasSupports()) {
-                    var stable = org.phaseframe.structure.WeakNodes.removeMechanisms(g, MECHANISM_ROUNDS, MECHANISM_SHARE);
-                    mechanismNodes[0] = stable.removedNodeIds().length;
-                    g = stable.frame();
-                }
-            } catch (InvalidFrameException e) {
-                throw new IllegalArgumentException("removing weak nodes left no frame: " + e.problems().get(0), e);
-            } catch (org.phaseframe.structure.UnstableFrameException e) {
-                // left as it is: the analysis below reports the mechanism by node
-            }
-            return g;
-        };
         long t1 = System.nanoTime();
 
         Rng rng = new Rng(seed);
@@ -279,7 +256,12 @@ final class FillCommand implements Main.Command {
         boolean autoSupports = particles.supportCount() == 0 && supportsAuto.equals("bottom");
         FreezeThaw.SupportSelector selector = autoSupports ? FillCommand::supportBottom : null;
         List<FreezeThaw.Iteration> iterations = List.of();
-        AnalysisStrains analysisStrains = strainFrom.equals("analysis") ? new AnalysisStrains(section, loadModel, supportRule, sizing) : null;
+        // The frame as designed: the support regions (with --support-radius), and, when it is sized or
+        // drives the freeze-thaw, without the weak nodes a designer would not accept as joints; a
+        // mechanism no node shows by itself (a cluster hinged to the rest) is braced inside the volume.
+        WeakNodes.Bracing bracing = bracing(sim, boundary, allowed);
+        java.util.function.Function<Frame, Designed> supportRule = f -> designed(f, supportPoints, supportRadius, design, bracing);
+        AnalysisStrains analysisStrains = strainFrom.equals("analysis") ? new AnalysisStrains(section, loadModel, f -> supportRule.apply(f).frame(), sizing) : null;
         long solidRun = 0;
         boolean solidSettled = false;
         double maxDeflection = Double.NaN, sumDeflection = Double.NaN;
@@ -312,18 +294,21 @@ final class FillCommand implements Main.Command {
         // The frame, its quality and the independent checks, on the frame's geometry.
         if (!sim.updateFrame()) throw new IllegalStateException("the particles have no tetrahedralisation");
         Topology ft = sim.frame().frameTopology(sim.delaunay(), sim.topology());
-        Frame frame;
-        int assembledNodes;
+        Designed designed;
         try {
-            Frame assembled = FrameAssembler.assemble(sim, ft, section);
-            assembledNodes = assembled.nodeCount();
-            frame = supportRule.apply(assembled);
+            designed = supportRule.apply(FrameAssembler.assemble(sim, ft, section));
         } catch (InvalidFrameException e) {
             throw new IllegalStateException("the generated frame is invalid: " + e.problems().get(0), e);
         }
         double[] pos = particles.positions();
         FrameQuality.Report q = new FrameQuality().measure(pos, sim.frame().keptTetrahedra(sim.delaunay()), sim.frame().keptCount(), ft);
+        Frame frame = designed.frame();
         int outside = FrameChecks.membersOutside(pos, ft, boundary, allowed);
+        int[] braces = designed.addedBraces();
+        for (int k = 0; k < braces.length / 2; k++) { // the added braces are members too (node id = particle index)
+            int i = braces[2 * k], j = braces[2 * k + 1];
+            if (FrameChecks.outside(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], pos[3 * j], pos[3 * j + 1], pos[3 * j + 2], boundary, allowed)) outside++;
+        }
         double[] nodes = frame.positions();
         FrameChecks.SurfaceGap gap = FrameChecks.surfaceGap(mesh.xyz(), mesh.triangles(), nodes, frame.nodeCount(), q.meanEdgeLength(), seed);
         int escaped = 0;
@@ -397,8 +382,13 @@ final class FillCommand implements Main.Command {
         fr.put("delaunayTetrahedra", sim.delaunay().tetrahedronCount());
         fr.put("hullFaces", frame.faceCount());
         fr.put("prunedLooseNodes", sim.frame().prunedNodeCount());
-        fr.put("removedWeakNodes", assembledNodes - frame.nodeCount() - mechanismNodes[0]);
-        fr.put("removedMechanismNodes", mechanismNodes[0]);
+        fr.put("removedWeakNodes", designed.removedWeakNodes());
+        fr.put("removedMechanismNodes", designed.removedMechanismNodeIds().length);
+        fr.put("removedMechanismNodeIds", designed.removedMechanismNodeIds());
+        fr.put("addedBraces", braces.length / 2);
+        List<List<Integer>> braceNodes = new ArrayList<>();
+        for (int k = 0; k < braces.length / 2; k++) braceNodes.add(List.of(braces[2 * k], braces[2 * k + 1]));
+        fr.put("addedBraceNodes", braceNodes);
         fr.put("section", section.designation());
         fr.put("massKg", frame.mass());
         report.put("frame", fr);
@@ -515,6 +505,82 @@ final class FillCommand implements Main.Command {
                 + (sized != null ? String.format(java.util.Locale.ROOT, " mass=%.6g kg maxDeflection=%.4g m", sized.mass(), sized.maxDeflection()) : "")
                 + " out=" + outDir);
         return new Outcome(frame, cases, combos, sized, analysisStrains == null ? List.of() : analysisStrains.records(), q.meanEdgeLength());
+    }
+
+    /**
+     * The frame as the support rule designed it, and what the rule changed.
+     *
+     * @param frame                   the designed frame
+     * @param removedWeakNodes        nodes removed as weak joints ({@link WeakNodes#prune}, sized or analysis-driven fills)
+     * @param removedMechanismNodeIds ids of the nodes removed to end a mechanism, in removal order
+     * @param addedBraces             braces added to end a mechanism, node-id pairs {@code [a0, b0, a1, b1, …]}
+     */
+    record Designed(Frame frame, int removedWeakNodes, int[] removedMechanismNodeIds, int[] addedBraces) {}
+
+    /**
+     * The support rule: supports within {@code supportRadius} of the support points (NaN: none
+     * added), weak joints pruned when {@code design}, then mechanisms braced or removed ({@link
+     * WeakNodes#stabilise}: {@value #MECHANISM_ROUNDS} rounds, at most {@value #MECHANISM_SHARE} of the
+     * nodes). A mechanism that survives is left in the frame for the analysis to report by node.
+     *
+     * @throws IllegalArgumentException when pruning the weak nodes leaves no frame
+     */
+    static Designed designed(Frame f, double[] supportPoints, double supportRadius, boolean design, WeakNodes.Bracing bracing) {
+        Frame g = f;
+        if (!Double.isNaN(supportRadius)) {
+            boolean[] s = org.phaseframe.structure.SupportRegions.select(f.positions(), supportPoints, supportRadius);
+            for (int i = 0; i < f.nodeCount(); i++) for (int ax = 0; ax < 3; ax++) s[3 * i + ax] |= f.supported(i, ax);
+            g = f.withSupports(s);
+        }
+        int weak = 0;
+        try {
+            if (design) {
+                WeakNodes.Pruned pruned = WeakNodes.prune(g, WeakNodes.DEFAULT_MIN_BRACING);
+                weak = pruned.removedNodeIds().length;
+                g = pruned.frame();
+            }
+            if (g.hasSupports()) {
+                WeakNodes.Stabilised stable = WeakNodes.stabilise(g, MECHANISM_ROUNDS, MECHANISM_SHARE, bracing);
+                return new Designed(stable.frame(), weak, stable.removedNodeIds(), stable.addedBraces());
+            }
+        } catch (InvalidFrameException e) {
+            throw new IllegalArgumentException("removing weak nodes left no frame: " + e.problems().get(0), e);
+        } catch (org.phaseframe.structure.UnstableFrameException e) {
+            // left as it is: the analysis reports the mechanism by node
+        }
+        return new Designed(g, weak, new int[0], new int[0]);
+    }
+
+    /** Braces reach at most this many particle spacings ({@link Simulation#spacing()}). */
+    static final double BRACE_REACH = 3.0;
+
+    /**
+     * The braces a fill may add to a mechanism: between particles (node id = particle index) at most
+     * {@value #BRACE_REACH} spacings apart, whose segment the adapted frame would keep visible
+     * ({@link AdaptedFrame#hides}, on the particles' positions as the filter sees them: the frozen
+     * ones in the solid) and {@link FrameChecks#outside} does not count as outside, so {@code
+     * membersOutside} stays 0.
+     */
+    static WeakNodes.Bracing bracing(Simulation sim, Boundary boundary, double allowed) {
+        double[] a = new double[3], b = new double[3];
+        return new WeakNodes.Bracing(BRACE_REACH * sim.spacing(), (i, j) -> {
+            filterPosition(sim, i, a);
+            filterPosition(sim, j, b);
+            double len = Math.sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+            double out = boundary.outsideLength(a[0], a[1], a[2], b[0], b[1], b[2]);
+            return !AdaptedFrame.hides(out, len, allowed) && !FrameChecks.outside(a[0], a[1], a[2], b[0], b[1], b[2], boundary, allowed);
+        });
+    }
+
+    private static void filterPosition(Simulation sim, int i, double[] out) {
+        if (sim.state() == State.SOLID) {
+            sim.frozenPosition(i, out);
+        } else {
+            Particles p = sim.particles();
+            out[0] = p.x[i];
+            out[1] = p.y[i];
+            out[2] = p.z[i];
+        }
     }
 
     /** Marks as supports (solid state only) the particles within half a spacing of the lowest one. */

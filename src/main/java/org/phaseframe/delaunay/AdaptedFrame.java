@@ -89,7 +89,7 @@ public final class AdaptedFrame {
             double out = outsideLength(boundary, p, i, j);
             outside[k] = out;
             crossing[k] = out > 0;
-            topo.setHidden(k, out > 0 && length(p, i, j) > allowedCrossing);
+            topo.setHidden(k, hides(out, length(p, i, j), allowedCrossing));
         }
         peel(d, boundary, minRatio);
         Arrays.fill(member, 0, edgeCount, false);
@@ -108,6 +108,15 @@ public final class AdaptedFrame {
             if (topo.isHidden(k)) hiddenMemberCount++;
             else memberCount++;
         }
+    }
+
+    /**
+     * The visibility rule of the filter: a connection of length {@code length} (m) with {@code
+     * outsideLength} (m) outside the volume ({@link #outsideLength}) is hidden when it leaves the
+     * volume at all and is longer than the allowable intersecting edge length {@code allowedCrossing}.
+     */
+    public static boolean hides(double outsideLength, double length, double allowedCrossing) {
+        return outsideLength > 0 && length > allowedCrossing;
     }
 
     /**

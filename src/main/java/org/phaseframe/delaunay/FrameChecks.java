@@ -35,18 +35,26 @@ public final class FrameChecks {
         for (int k = 0; k < frameTopology.edgeCount(); k++) {
             if (frameTopology.isHidden(k)) continue;
             int i = e[2 * k], j = e[2 * k + 1];
-            double ax = xyz[3 * i], ay = xyz[3 * i + 1], az = xyz[3 * i + 2];
-            double dx = xyz[3 * j] - ax, dy = xyz[3 * j + 1] - ay, dz = xyz[3 * j + 2] - az;
-            double len = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            int outside = 0;
-            for (int s = 0; s < MEMBER_SAMPLES; s++) {
-                double t = (s + 0.5) / MEMBER_SAMPLES;
-                if (!boundary.contains(ax + t * dx, ay + t * dy, az + t * dz)) outside++;
-            }
-            double sampleLength = len / MEMBER_SAMPLES;
-            if (outside * sampleLength > allowedCrossing + sampleLength) count++;
+            if (outside(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], xyz[3 * j], xyz[3 * j + 1], xyz[3 * j + 2], boundary, allowedCrossing)) count++;
         }
         return count;
+    }
+
+    /**
+     * Whether the member a–b counts as outside: its length outside the volume, sampled by
+     * point-in-volume at {@value #MEMBER_SAMPLES} points, exceeds {@code allowedCrossing} (m) by
+     * more than one sample spacing. The test of {@link #membersOutside}.
+     */
+    public static boolean outside(double ax, double ay, double az, double bx, double by, double bz, Boundary boundary, double allowedCrossing) {
+        double dx = bx - ax, dy = by - ay, dz = bz - az;
+        double len = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        int outside = 0;
+        for (int s = 0; s < MEMBER_SAMPLES; s++) {
+            double t = (s + 0.5) / MEMBER_SAMPLES;
+            if (!boundary.contains(ax + t * dx, ay + t * dy, az + t * dz)) outside++;
+        }
+        double sampleLength = len / MEMBER_SAMPLES;
+        return outside * sampleLength > allowedCrossing + sampleLength;
     }
 
     /** Surface gap figures, in mean member lengths. */

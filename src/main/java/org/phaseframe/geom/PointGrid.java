@@ -51,6 +51,28 @@ public final class PointGrid {
 
     private int index(int i, int j, int k) { return (k * ny + j) * nx + i; }
 
+    /**
+     * Calls {@code visit} with the index of every point within {@code radius} (inclusive) of
+     * (x, y, z), in a fixed order (cell by cell, then by index within a cell). O(points in the cells
+     * the ball touches).
+     */
+    public void forEachWithin(double x, double y, double z, double radius, java.util.function.IntConsumer visit) {
+        double r2 = radius * radius;
+        int i0 = ix(x - radius), i1 = ix(x + radius), j0 = iy(y - radius), j1 = iy(y + radius), k0 = iz(z - radius), k1 = iz(z + radius);
+        for (int k = k0; k <= k1; k++) {
+            for (int j = j0; j <= j1; j++) {
+                for (int i = i0; i <= i1; i++) {
+                    int c = index(i, j, k);
+                    for (int s = start[c]; s < start[c + 1]; s++) {
+                        int q = items[s];
+                        double dx = p[3 * q] - x, dy = p[3 * q + 1] - y, dz = p[3 * q + 2] - z;
+                        if (dx * dx + dy * dy + dz * dz <= r2) visit.accept(q);
+                    }
+                }
+            }
+        }
+    }
+
     /** Distance from (x, y, z) to the nearest point. */
     public double nearestDistance(double x, double y, double z) {
         return Math.sqrt(nearestDistance2(x, y, z));

@@ -253,6 +253,41 @@ public final class StiffnessSystem {
     }
 
     /**
+     * The mechanism modes of the assembled K: a basis of its null space (to the pivot tolerance),
+     * one displacement vector per deficient pivot, for bracing a mechanism rather than only naming
+     * its nodes. Factors K itself (as {@link #factor} does, leaving the factor usable for {@link
+     * #solve} when there is no mode) and does not change {@link #factor}.
+     *
+     * <p>Method: the factorisation replaces each deficient pivot's column by a unit column, so its
+     * factor is that of {@code K' = K + P Pᵀ} with P the unit columns of the deficient unknowns
+     * (exactly so where the pivot is exactly zero, since a zero pivot of a positive semi-definite
+     * matrix has a zero Schur-complement column). For a null vector v of K, {@code K' v = P Pᵀ v},
+     * so {@code v = K'⁻¹ P (Pᵀ v)}: the null space lies in the span of {@code K'⁻¹ e_j}, and as it
+     * has one dimension per deficient pivot, each of these back-substitutions is a null vector.
+     *
+     * @return per mode a {@code 3n} displacement vector (node {@code i}'s axis {@code a} at {@code
+     *         3i + a}, 0 on supported axes), scaled to a largest component of 1 (dimensionless);
+     *         empty when K is positive definite to {@link StructuralTolerances#pivotRelative()}.
+     *         Allocates the vectors; O(modes · nnz(L)) after the factorisation.
+     */
+    public double[][] mechanismModes() {
+        int[] deficient = cholesky.factor(values, tol.pivotRelative());
+        factored = deficient.length == 0;
+        double[][] modes = new double[deficient.length][];
+        for (int k = 0; k < deficient.length; k++) {
+            Arrays.fill(rhs, 0.0);
+            rhs[deficient[k]] = 1.0;
+            cholesky.solve(rhs, sol);
+            double max = 0;
+            for (int d = 0; d < nDof; d++) max = Math.max(max, Math.abs(sol[d]));
+            double[] u = new double[3 * n];
+            for (int i = 0; i < 3 * n; i++) u[i] = dofOf[i] >= 0 ? sol[dofOf[i]] / max : 0.0;
+            modes[k] = u;
+        }
+        return modes;
+    }
+
+    /**
      * Solves for the displacements under nodal loads {@code f} ({@code 3n}; loads on supported
      * axes are ignored, they go straight into the reactions). Writes {@code u} ({@code 3n}; zero on
      * supported axes). One step of iterative refinement; checks the backward error.

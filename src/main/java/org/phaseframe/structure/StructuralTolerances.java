@@ -27,6 +27,12 @@ public record StructuralTolerances(Tolerances geometry, double pivotRelative, do
     public static final double PIVOT_RELATIVE = 1e-10;
     /** Default coplanarity threshold: about a 0.06° out-of-plane angle between members. */
     public static final double COPLANAR_RELATIVE = 1e-6;
+    /**
+     * A node takes part in a mechanism mode (a null vector of K from the factor, scaled to a largest
+     * component of 1) when its displacement there exceeds this: far above the factor's round-off
+     * (about {@link #PIVOT_RELATIVE}), far below any real motion of the mode.
+     */
+    public static final double MODE_NODE_RELATIVE = 1e-6;
     /** Default accepted backward error of a solve. */
     public static final double RESIDUAL_RELATIVE = 1e-9;
 

@@ -117,7 +117,7 @@ class WeakNodesTest {
             s.assemble(hinged.areas());
             s.factor();
         });
-        WeakNodes.Pruned p = WeakNodes.removeMechanisms(hinged, 10, 0.5);
+        WeakNodes.Stabilised p = WeakNodes.stabilise(hinged, 10, 0.5, WeakNodes.Bracing.NONE);
         int[] removed = p.removedNodeIds().clone();
         java.util.Arrays.sort(removed);
         assertTrue(removed.length >= 1 && removed.length <= 2, "removed " + java.util.Arrays.toString(removed));
@@ -128,11 +128,11 @@ class WeakNodesTest {
         Analysis.analyse(p.frame(), List.of(new LoadCase("G", true, List.of(), List.of())), List.of());
         // braced, nothing is removed and the same frame comes back
         Frame braced = hingedPair(true);
-        WeakNodes.Pruned q = WeakNodes.removeMechanisms(braced, 10, 0.5);
+        WeakNodes.Stabilised q = WeakNodes.stabilise(braced, 10, 0.5, WeakNodes.Bracing.NONE);
         assertSame(braced, q.frame());
         assertEquals(0, q.removedNodeIds().length);
         // a share too small to remove the pair: the mechanism is reported, not hidden
-        assertThrows(UnstableFrameException.class, () -> WeakNodes.removeMechanisms(hinged, 10, 0.1));
-        assertThrows(IllegalArgumentException.class, () -> WeakNodes.removeMechanisms(hinged, 0, 0.5));
+        assertThrows(UnstableFrameException.class, () -> WeakNodes.stabilise(hinged, 10, 0.1, WeakNodes.Bracing.NONE));
+        assertThrows(IllegalArgumentException.class, () -> WeakNodes.stabilise(hinged, 0, 0.5, WeakNodes.Bracing.NONE));
     }
 }
