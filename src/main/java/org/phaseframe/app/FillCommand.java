@@ -82,7 +82,7 @@ final class FillCommand implements Main.Command {
     static final Set<String> FLAGS = Set.of("repair", "size");
 
     /** Default steps of each state: enough for the defaults to fill, settle and deflect any shipped mesh. */
-    /** Mechanism removal: factorisations at most, and the largest share of the nodes it may remove. */
+    /** Mechanism bracing and removal: factorisations at most, and the largest share of the nodes it may remove (of the members it may add). */
     static final int MECHANISM_ROUNDS = 20;
     static final double MECHANISM_SHARE = 0.02;
 
@@ -521,7 +521,7 @@ final class FillCommand implements Main.Command {
      * The support rule: supports within {@code supportRadius} of the support points (NaN: none
      * added), weak joints pruned when {@code design}, then mechanisms braced or removed ({@link
      * WeakNodes#stabilise}: {@value #MECHANISM_ROUNDS} rounds, at most {@value #MECHANISM_SHARE} of the
-     * nodes). A mechanism that survives is left in the frame for the analysis to report by node.
+     * nodes removed or of the members added as braces). A mechanism that survives is left in the frame for the analysis to report by node.
      *
      * @throws IllegalArgumentException when pruning the weak nodes leaves no frame
      */

@@ -145,13 +145,13 @@ public final class WeakNodes {
      * </ul>
      * Meant for generated frames, where a cluster of particles ends up hinged to the rest across a
      * concave boundary whose members the adapted Delaunay hid. A frame that needs more than {@code
-     * maxShare} of its node count in removed nodes, or in braces (missing supports, say), is left to
-     * the caller. Cost per round: a factorisation, a back-substitution per mode and a pass over the
+     * maxShare} of its nodes removed, or more than {@code maxShare} of its member count in braces, is
+     * left to the caller; so is a rigid-body mode (missing supports), which no brace stretches. Cost per round: a factorisation, a back-substitution per mode and a pass over the
      * node pairs within {@code maxLength} per mode; deterministic.
      *
      * @param maxRounds factorisations at most (≥ 1)
-     * @param maxShare  largest share of the node count that may be removed, and that may be added as
-     *                  braces, in (0, 1)
+     * @param maxShare  largest share of the nodes that may be removed, and of the member count that
+     *                  may be added as braces, in (0, 1)
      * @param bracing   the braces allowed; {@link Bracing#NONE} to only remove nodes
      * @throws UnstableFrameException when the frame is still unstable after {@code maxRounds}, or
      *                                the removals or braces would exceed the share (the last report
@@ -164,6 +164,7 @@ public final class WeakNodes {
         if (!(maxShare > 0 && maxShare < 1)) throw new IllegalArgumentException("maxShare must be in (0, 1), got " + maxShare);
         if (bracing == null) throw new IllegalArgumentException("bracing is required (Bracing.NONE for none)");
         int limit = (int) Math.floor(maxShare * frame.nodeCount());
+        int braceLimit = (int) Math.floor(maxShare * frame.memberCount());
         List<Integer> removed = new ArrayList<>();
         List<Integer> braces = new ArrayList<>();
         Frame f = frame;
@@ -184,7 +185,7 @@ public final class WeakNodes {
                 if (round >= maxRounds) throw problem;
                 int[] pairs = braces(f, modes, bracing);
                 if (pairs.length > 0) {
-                    if (braces.size() / 2 + pairs.length / 2 > limit) throw problem;
+                    if (braces.size() / 2 + pairs.length / 2 > braceLimit) throw problem;
                     for (int p : pairs) braces.add(f.nodeId(p));
                     f = rebuilt(f, null, pairs);
                     continue;

@@ -214,4 +214,53 @@ class FillCommandTest {
         assertTrue(outside.err().contains("lies outside the volume"), outside.err());
         assertFalse(Files.exists(dir.resolve("x")) || Files.exists(dir.resolve("y")));
     }
+
+    /**
+     * Issue 4: the bunny at 1,000 particles (seed 1) hinges a cluster to the body across its concave
+     * neck, a mechanism no node shows by itself (main wrote it unstable, nodes 317, 339, 370). The
+     * frame written must be stable, with the braces that made it so inside the volume. The solid
+     * steps are skipped: the frame is the liquid's geometry either way (the solid thaws back to it).
+     */
+    @Test
+    void bunnyMechanismIsBracedInsideTheVolume(@TempDir Path dir) throws Exception {
+        Path out = dir.resolve("b");
+        Run r = run("fill", "resources/meshes/bunny.obj", "--particles", "1000", "--seed", "1", "--solid-steps", "0", "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        JsonNode rep = Json.mapper().readTree(out.resolve("report.json").toFile());
+        assertTrue(rep.at("/analysis/stable").asBoolean(), rep.at("/analysis").toString());
+        assertEquals(0, rep.get("escaped").asInt());
+        assertEquals(0, rep.at("/quality/membersOutside").asInt());
+        assertEquals(0, rep.at("/frame/removedMechanismNodes").asInt(), "braced, no node removed");
+        int braces = rep.at("/frame/addedBraces").asInt();
+        assertTrue(braces >= 1, "the mechanism needs braces");
+        assertEquals(braces, rep.at("/frame/addedBraceNodes").size());
+        // Each brace is a visible member of frame.json between the two nodes reported, no longer than
+        // the reach, and (an independent test: the exact segment query from both ends, on the particle
+        // positions the adapted filter uses) inside the volume.
+        JsonNode frame = Json.mapper().readTree(out.resolve("frame.json").toFile());
+        java.util.Set<Long> visible = new java.util.HashSet<>();
+        for (JsonNode m : frame.get("members")) {
+            if (m.get("hidden").asBoolean()) continue;
+            int a = m.get("nodes").get(0).asInt(), b = m.get("nodes").get(1).asInt();
+            visible.add(((long) Math.min(a, b) << 32) | Math.max(a, b));
+        }
+        List<String> csv = Files.readAllLines(out.resolve("particles.csv"));
+        var vol = org.phaseframe.io.VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
+        var boundary = org.phaseframe.boundary.Boundary.build(vol.mesh().xyz(), vol.mesh().triangles(), vol.tolerances());
+        double reach = FillCommand.BRACE_REACH * rep.at("/liquid/spacing").asDouble();
+        double[] hit = new double[4];
+        for (JsonNode pair : rep.at("/frame/addedBraceNodes")) {
+            int a = pair.get(0).asInt(), b = pair.get(1).asInt();
+            assertTrue(visible.contains(((long) Math.min(a, b) << 32) | Math.max(a, b)), "brace " + a + "-" + b + " is a visible member");
+            String[] pa = csv.get(1 + a).split(","), pb = csv.get(1 + b).split(",");
+            double ax = Double.parseDouble(pa[0]), ay = Double.parseDouble(pa[1]), az = Double.parseDouble(pa[2]);
+            double bx = Double.parseDouble(pb[0]), by = Double.parseDouble(pb[1]), bz = Double.parseDouble(pb[2]);
+            assertTrue(Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az)) <= reach, "brace " + a + "-" + b + " within reach");
+            assertEquals(-1, boundary.firstHit(ax, ay, az, bx, by, bz, hit), "brace " + a + "-" + b + " leaves the volume");
+            assertEquals(-1, boundary.firstHit(bx, by, bz, ax, ay, az, hit), "brace " + b + "-" + a + " leaves the volume");
+        }
+        // The written frame analyses as a stable structure on its own.
+        Run analysed = run("analyse", out.resolve("frame.json").toString(), "--out", dir.resolve("a").toString());
+        assertEquals(0, analysed.code(), analysed.err());
+    }
 }

@@ -90,7 +90,7 @@ class WeakNodesTest {
      * sees anything), yet the pair turns about the line 1–100 — a mechanism only the factorisation
      * finds. With {@code brace} a member 2–101 locks the hinge.
      */
-    private static Frame hingedPair(boolean brace) throws InvalidFrameException {
+    static Frame hingedPair(boolean brace) throws InvalidFrameException {
         Frame.Builder b = Frame.builder(Material.S355);
         int s0 = b.node(100, 0, 0, 0, true, true, true), s1 = b.node(101, 2, 0, 0, true, true, true);
         int s2 = b.node(102, 1, 2, 0, true, true, true);
@@ -118,10 +118,11 @@ class WeakNodesTest {
             s.factor();
         });
         WeakNodes.Stabilised p = WeakNodes.stabilise(hinged, 10, 0.5, WeakNodes.Bracing.NONE);
+        // Without braces the nodes that carry the mode go, and only they: the turning pair.
         int[] removed = p.removedNodeIds().clone();
         java.util.Arrays.sort(removed);
-        assertTrue(removed.length >= 1 && removed.length <= 2, "removed " + java.util.Arrays.toString(removed));
-        for (int id : removed) assertTrue(id == 2 || id == 3, "only the hinged nodes go: " + id);
+        assertArrayEquals(new int[] {2, 3}, removed);
+        assertEquals(0, p.braceCount());
         assertEquals(-1, p.frame().nodeIndex(2));
         assertEquals(-1, p.frame().nodeIndex(3));
         // what is left solves
@@ -134,5 +135,103 @@ class WeakNodesTest {
         // a share too small to remove the pair: the mechanism is reported, not hidden
         assertThrows(UnstableFrameException.class, () -> WeakNodes.stabilise(hinged, 10, 0.1, WeakNodes.Bracing.NONE));
         assertThrows(IllegalArgumentException.class, () -> WeakNodes.stabilise(hinged, 0, 0.5, WeakNodes.Bracing.NONE));
+    }
+
+    /** Every pair may be braced (a volume without concavities). */
+    private static final WeakNodes.BraceTest ANY = (a, b) -> true;
+
+    private static void assertStable(Frame f) throws Exception {
+        StiffnessSystem s = new Analysis(f, 1).system();
+        s.assemble(f.areas());
+        s.factor();
+    }
+
+    @Test
+    void hingeIsBracedAcrossItWithAllNodesKept() throws Exception {
+        Frame hinged = hingedPair(false);
+        WeakNodes.Stabilised s = WeakNodes.stabilise(hinged, 10, 0.5, new WeakNodes.Bracing(5, ANY));
+        assertEquals(0, s.removedNodeIds().length);
+        assertEquals(1, s.braceCount());
+        int a = Math.min(s.addedBraces()[0], s.addedBraces()[1]), b = Math.max(s.addedBraces()[0], s.addedBraces()[1]);
+        // From the turning pair to a support off the hinge line (100–1): the only pairs the turn stretches.
+        assertTrue((a == 2 || a == 3) && (b == 101 || b == 102), "brace " + a + "–" + b);
+        Frame f = s.frame();
+        assertEquals(hinged.nodeCount(), f.nodeCount());
+        assertEquals(hinged.memberCount() + 1, f.memberCount());
+        assertStable(f);
+        int brace = f.memberCount() - 1;
+        assertEquals(8, f.memberId(brace)); // the next id above every original one (0..7)
+        assertEquals(1e-3, f.area(brace));
+        assertTrue(!f.hidden(brace));
+        // Too short a reach: no brace can be found, so the pair is removed as without braces.
+        WeakNodes.Stabilised shortReach = WeakNodes.stabilise(hinged, 10, 0.5, new WeakNodes.Bracing(0.5, ANY));
+        assertEquals(0, shortReach.braceCount());
+        assertEquals(2, shortReach.removedNodeIds().length);
+        // A stable frame comes back as it is.
+        Frame braced = hingedPair(true);
+        assertSame(braced, WeakNodes.stabilise(braced, 10, 0.5, new WeakNodes.Bracing(5, ANY)).frame());
+    }
+
+    @Test
+    void squareGetsTheDiagonalTheTestAdmits() throws Exception {
+        // A unit square held in z, node 0 pinned, node 1 on a roller along x, and no diagonal: it shears.
+        Frame.Builder b = Frame.builder(Material.S355);
+        int n0 = b.node(0, 0, 0, 0, true, true, true), n1 = b.node(1, 1, 0, 0, false, true, true);
+        int n2 = b.node(2, 1, 1, 0, false, false, true), n3 = b.node(3, 0, 1, 0, false, false, true);
+        b.member(0, n0, n1, 1e-3);
+        b.member(1, n1, n2, 1e-3);
+        b.member(2, n2, n3, 1e-3);
+        b.member(3, n3, n0, 1e-3);
+        Frame square = b.build();
+        assertThrows(UnstableFrameException.class, () -> assertStable(square));
+        // The diagonal 0–2 would cross the boundary (say): 1–3 is taken.
+        WeakNodes.BraceTest not02 = (x, y) -> Math.min(x, y) != 0 || Math.max(x, y) != 2;
+        WeakNodes.Stabilised s = WeakNodes.stabilise(square, 5, 0.5, new WeakNodes.Bracing(1.5, not02));
+        assertEquals(1, s.braceCount());
+        assertEquals(java.util.Set.of(1, 3), java.util.Set.of(s.addedBraces()[0], s.addedBraces()[1]));
+        assertStable(s.frame());
+        // Neither diagonal admitted, no brace; removing half the square is beyond a share of 0.3.
+        assertThrows(UnstableFrameException.class, () -> WeakNodes.stabilise(square, 5, 0.3, new WeakNodes.Bracing(1.5, (x, y) -> false)));
+    }
+
+    @Test
+    void twoHingedFlapsGetOneBraceEachInOneRound() throws Exception {
+        // The hinged pair of hingedPair, and its mirror image in the plane x = 1 hinged on the edge 101–1.
+        Frame.Builder b = Frame.builder(Material.S355);
+        int s0 = b.node(100, 0, 0, 0, true, true, true), s1 = b.node(101, 2, 0, 0, true, true, true);
+        int s2 = b.node(102, 1, 2, 0, true, true, true);
+        int apex = b.node(1, 1, 0.7, 1.6);
+        b.member(0, s0, apex, 1e-3);
+        b.member(1, s1, apex, 1e-3);
+        b.member(2, s2, apex, 1e-3);
+        int id = 3;
+        for (int side = 0; side < 2; side++) {
+            double sx = side == 0 ? 1 : -1, ox = side == 0 ? 0 : 2;
+            int hinge = side == 0 ? s0 : s1;
+            int h2 = b.node(2 + 2 * side, ox + sx * -0.8, -0.6, 1.1), h3 = b.node(3 + 2 * side, ox + sx * -0.2, -1.1, 0.4);
+            b.member(id++, h2, apex, 1e-3);
+            b.member(id++, h2, hinge, 1e-3);
+            b.member(id++, h3, apex, 1e-3);
+            b.member(id++, h3, hinge, 1e-3);
+            b.member(id++, h2, h3, 1e-3);
+        }
+        Frame flaps = b.build();
+        StiffnessSystem sys = new StiffnessSystem(flaps, 1);
+        sys.assemble(flaps.areas());
+        assertEquals(2, sys.mechanismModes().length);
+        // Two rounds: one to brace both modes, one to verify.
+        WeakNodes.Stabilised s = WeakNodes.stabilise(flaps, 2, 0.9, new WeakNodes.Bracing(5, ANY));
+        assertEquals(0, s.removedNodeIds().length);
+        assertEquals(2, s.braceCount());
+        java.util.Set<Integer> flapOf = new java.util.HashSet<>();
+        for (int k = 0; k < 2; k++) {
+            int x = s.addedBraces()[2 * k], y = s.addedBraces()[2 * k + 1];
+            int flap = x >= 2 && x <= 5 ? x : y;
+            flapOf.add(flap <= 3 ? 0 : 1);
+        }
+        assertEquals(java.util.Set.of(0, 1), flapOf, "one brace per flap: " + java.util.Arrays.toString(s.addedBraces()));
+        assertStable(s.frame());
+        // Braces count against the share (of the 13 members: one brace allowed at 0.1).
+        assertThrows(UnstableFrameException.class, () -> WeakNodes.stabilise(flaps, 5, 0.1, new WeakNodes.Bracing(5, ANY)));
     }
 }
