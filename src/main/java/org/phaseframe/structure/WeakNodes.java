@@ -17,6 +17,10 @@ import java.util.List;
  * of the other two. Nodes below {@code minBracing} are removed with their members, repeatedly (a
  * removal can weaken a neighbour), and faces touching them are dropped. Stateless; O(nodes +
  * members) per round, at most as many rounds as nodes.
+ *
+ * <p>{@link #stabilise} ends the mechanisms that no node shows by itself (a cluster hinged to the
+ * rest): it braces each mechanism mode where the caller's {@link BraceTest} admits a brace, and
+ * removes the nodes carrying the mode where not.
  */
 public final class WeakNodes {
 
