@@ -32,7 +32,8 @@ import org.phaseframe.geom.Tolerances;
  * points that moved since the last call (the liquid state's every step), by repairing the last one:
  * flips, and removal and reinsertion of the few vertices whose move inverted a tetrahedron; it
  * rebuilds whenever the repair cannot be certified. Only the order of tetrahedra and hull faces
- * may differ from a build's.
+ * may differ from a build's. The repair lives in the package-private {@code DelaunayRepair}, which
+ * works on this class's mesh (its package-private fields) with its own scratch and figures.
  *
  * <p><b>Result layout</b> (valid after {@link #build} or {@link #update}, until the next call;
  * arrays are live and reused — copy what you keep):
@@ -63,61 +64,61 @@ public final class Delaunay {
 
     /** The vertex index of the infinite vertex in the internal mesh. */
     static final int INFINITE = -1;
-    private static final int DEAD = -2;
+    static final int DEAD = -2;
 
     /** Outward vertex order of the face opposite vertex i of a positively oriented tetrahedron. */
     public static final int[][] FACE = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
     /** Points inserted per progress callback. */
-    private static final int PROGRESS_EVERY = 1 << 16;
+    static final int PROGRESS_EVERY = 1 << 16;
     /** BRIO rounds smaller than this are not split further. */
     private static final int BRIO_MIN_ROUND = 64;
 
     // input
-    private double[] input;
-    private int n;
-    private double mergeDistance2;
+    double[] input;
+    int n;
+    double mergeDistance2;
 
     // points in insertion (rank) order
-    private double[] pts = new double[0];
-    private int[] orig = new int[0];
+    double[] pts = new double[0];
+    int[] orig = new int[0];
     private int[] mergedInto = new int[0];
-    private int mergedCount;
+    int mergedCount;
     private long[] keys = new long[0];
     private int[] order = new int[0];
     /** Perturbation priority per rank: orig itself, or the caller's priorities of the input (see the hole builds of the update). */
-    private int[] prio = orig;
+    int[] prio = orig;
     private int[] prioRank = new int[0];
     /** Priority per input index for the next build, or null for the input index itself. */
-    private int[] priority;
+    int[] priority;
     /** For a hole build: the main mesh's rank of each input point. */
-    private int[] owner;
+    int[] owner;
 
     // mesh: slots of 4 vertices (ranks, or INFINITE) and 4 neighbours (slots)
     /** Per slot t: vertices at [8t, 8t+4), neighbour slots at [8t+4, 8t+8) (one cache line per two). */
-    private int[] m = new int[0];
+    int[] m = new int[0];
     private int[] tets = new int[0];
     private int[] nbrs = new int[0];
     /** Per slot: 0, or IN / OUT while a cavity is being searched (reset after each insertion). */
-    private byte[] mark = new byte[0];
-    private static final byte IN = 1, OUT = 2;
+    byte[] mark = new byte[0];
+    static final byte IN = 1, OUT = 2;
     private int[] outList = new int[64];
     private int outLen;
-    private int slots;
-    private int[] free = new int[0];
-    private int freeTop;
-    private int last;
+    int slots;
+    int[] free = new int[0];
+    int freeTop;
+    int last;
     private long rng;
 
     // cavity scratch
     private final int[] initV = new int[4], initW = new int[4], initAll = new int[5];
-    private int[] stack = new int[64];
+    int[] stack = new int[64];
     private int[] cavity = new int[64];
     private int cavityLen;
     private int[] bTet = new int[64];
     private int[] bFace = new int[64];
-    private int[] bNew = new int[64];
-    private int bLen;
+    int[] bNew = new int[64];
+    int bLen;
     /** Linking hash table: edge key, (new tetrahedron, face) as 4t+k, and the insertion stamp. */
     private long[] hKey = new long[0];
     private int[] hVal = new int[0];
@@ -125,19 +126,19 @@ public final class Delaunay {
     private int hStampNow;
 
     // compact result
-    private int tetCount;
+    int tetCount;
     private int[] hull = new int[0];
     private int[] hullTet = new int[0];
-    private int hullCount;
+    int hullCount;
 
     // statistics of the last build
-    private long walkSteps, conflictTests, exactCalls, fallbackScans;
-    private double buildSeconds;
+    long walkSteps, conflictTests, exactCalls, fallbackScans;
+    double buildSeconds;
     private final double[] box = new double[6];
     /** Whether the slot mesh holds the Delaunay tetrahedralisation of the last input, no point merged. */
-    private boolean updatable;
+    boolean updatable;
     /** The mergeDistance argument of the last build (the update keeps the same rule). */
-    private double mergeRequest;
+    double mergeRequest;
 
     /** An empty tetrahedralisation; {@link #build} fills it. */
     public Delaunay() {}
@@ -207,7 +208,7 @@ public final class Delaunay {
         buildSeconds = (System.nanoTime() - t0) * 1e-9;
     }
 
-    private static void checkInput(double[] xyz, int n) {
+    static void checkInput(double[] xyz, int n) {
         if (n < 0 || 3L * n > xyz.length) throw new IllegalArgumentException("n = " + n + " but xyz holds " + xyz.length / 3 + " points");
     }
 
@@ -215,7 +216,7 @@ public final class Delaunay {
      * Bounding box of the first n points into {@link #box} (min x, y, z, max x, y, z); returns its
      * diagonal. Throws {@link IllegalArgumentException} naming the first non-finite point.
      */
-    private double bounds(double[] xyz, int n) {
+    double bounds(double[] xyz, int n) {
         double minX = Double.POSITIVE_INFINITY, minY = minX, minZ = minX;
         double maxX = Double.NEGATIVE_INFINITY, maxY = maxX, maxZ = maxX;
         for (int i = 0; i < n; i++) {
@@ -340,46 +341,12 @@ public final class Delaunay {
         public long fallbacks(Fallback reason) { return byReason[reason.ordinal()]; }
     }
 
-    private long updates, repairedUpdates, fallbackUpdates, flips23, flips32, flips44;
-    private final long[] fallbackBy = new long[Fallback.values().length];
-    private Fallback lastFallback = Fallback.NO_PREVIOUS;
-    /** Rank of the reference point X (stored after the n points) and of the ray's far end. */
-    private int refRank;
-    private int[] queue = new int[256];
-    private int queueLen;
-    private int[] stuck = new int[64];
-    private int stuckLen;
-    // flip scratch: old slots, their vertices, outer neighbours and back indices; new vertices and slots
-    private final int[] rOld = new int[4], rOldV = new int[16], rExt = new int[16], rBack = new int[16];
-    private final int[] rNewV = new int[16], rNewSlot = new int[4];
-    private long relocated, stuckAttempts;
-    private int[] check = new int[256];
-    private int checkLen;
-    private int[] snapshot = new int[0];
-    /** Attempts of the flips before a stuck face makes the update rebuild. */
-    private static final int MAX_ATTEMPTS = 3;
-    private long flipBudget;
-    private double[] oldPts = new double[0];
-    private boolean[] held = new boolean[0];
-    private int[] heldList = new int[64];
-    private int heldLen;
-    // vertex removal scratch: star cells, link faces (3 vertices + outer cell) and back indices,
-    // link vertices, the hole's own tetrahedralisation and the map of its cells
-    private int[] starList = new int[64], linkFaces = new int[256], linkBack = new int[64], linkVerts = new int[64];
-    private int[] linkStamp = new int[0];
-    private int linkStampNow;
-    private double[] holeXyz = new double[0];
-    private int[] holePrio = new int[0];
-    private Delaunay hole;
-    private byte[] holeSeen = new byte[0];
-    private int[] holeCell = new int[64], holeList = new int[64], holeSlot = new int[0];
-    private int[] fTri = new int[0], fVal = new int[0], fStamp = new int[0];
-    private int fStampNow;
+    /** The repair behind {@link #update} (its state and figures). */
+    private final DelaunayRepair repairer = new DelaunayRepair(this);
 
     /** Figures of the updates so far. */
     public UpdateStats updateStats() {
-        return new UpdateStats(updates, repairedUpdates, fallbackUpdates, fallbackBy.clone(), lastFallback,
-                flips23, flips32, flips44, relocated, stuckAttempts);
+        return repairer.stats();
     }
 
     /** {@link #update(double[], int, double, Progress)} with the default merge distance and no progress. */
@@ -422,684 +389,12 @@ public final class Delaunay {
      *                                   {@link TriangulationException} in a build)
      */
     public void update(double[] xyz, int n, double mergeDistance, Progress progress) {
-        updates++;
-        Fallback why = repair(xyz, n, mergeDistance, progress);
-        lastFallback = why;
-        if (why == Fallback.NONE) {
-            repairedUpdates++;
-            return;
-        }
-        fallbackUpdates++;
-        fallbackBy[why.ordinal()]++;
-        build(xyz, n, mergeDistance, progress);
-    }
-
-    private Fallback repair(double[] xyz, int n, double mergeDistance, Progress progress) {
-        long t0 = System.nanoTime();
-        long exact0 = Predicates.exactCalls();
-        checkInput(xyz, n);
-        if (!updatable || n != this.n || Double.compare(mergeDistance, mergeRequest) != 0) {
-            return mergedCount > 0 && n == this.n ? Fallback.MERGED : Fallback.NO_PREVIOUS;
-        }
-        double diagonal = bounds(xyz, n); // throws before anything changed
-        if (!(diagonal > 0)) return Fallback.INVERTED;
-        updatable = false; // until repaired
-        input = xyz;
-        walkSteps = conflictTests = fallbackScans = 0;
-        double md = mergeDistance < 0 ? Tolerances.forScale(diagonal).weld() : mergeDistance;
-        mergeDistance2 = md * md;
-        // the previous positions stay in oldPts; pts gets the new ones (rank order)
-        if (oldPts.length < pts.length) oldPts = new double[pts.length];
-        double[] swap = oldPts; oldPts = pts; pts = swap;
-        for (int r = 0; r < n; r++) {
-            int i = orig[r];
-            pts[3 * r] = xyz[3 * i];
-            pts[3 * r + 1] = xyz[3 * i + 1];
-            pts[3 * r + 2] = xyz[3 * i + 2];
-        }
-        freeTop = 0; // compact() used free[] as scratch: collect the dead slots again
-        for (int t = 0; t < slots; t++) if (m[8 * t] == DEAD) free[freeTop++] = t;
-        // 1. hold back (at their previous positions) the vertices of cells the move inverts, until
-        //    every cell is positive and every hull face sees X inside; all held back is the
-        //    previous, valid tetrahedralisation
-        if (held.length < n) held = new boolean[n];
-        Arrays.fill(held, 0, n, false);
-        heldLen = 0;
-        int maxHeld = Math.max(64, n / 8);
-        // the mesh as moved, to start again from when the flips get stuck (then with the stuck
-        // faces' vertices held back too: Lawson flips in 3D can get stuck, the previous mesh cannot)
-        if (snapshot.length < 8 * slots) snapshot = new int[m.length];
-        System.arraycopy(m, 0, snapshot, 0, 8 * slots);
-        int snapSlots = slots;
-        for (int attempt = 0; ; attempt++) {
-        // cells to check: all at first, then the stars of newly held vertices
-        checkLen = 0;
-        for (int t = 0; t < slots; t++) if (m[8 * t] != DEAD && !isGhost(t)) pushCheck(t);
-        for (int round = 0; ; round++) {
-            if (round > 64) return Fallback.HULL;
-            while (checkLen > 0) {
-                if (heldLen > maxHeld) return Fallback.INVERTED;
-                int t = check[--checkLen], o = 8 * t;
-                if (Predicates.orient(pts, m[o], m[o + 1], m[o + 2], m[o + 3]) > 0) continue;
-                int v = fastest(t);
-                if (v < 0) return Fallback.INVERTED; // cannot happen: all four at their valid old positions
-                holdBack(v);
-                pushStar(t, v);
-            }
-            if (!chooseReference(n)) return Fallback.HULL;
-            boolean more = false;
-            for (int t = 0; t < slots; t++) {
-                int o = 8 * t;
-                if (m[o] == DEAD || !isGhost(t)) continue;
-                if (sign(m[o], m[o + 1], m[o + 2], m[o + 3]) <= 0) {
-                    boolean any = false;
-                    for (int i = 0; i < 4; i++) {
-                        int w = m[o + i];
-                        if (w != INFINITE && holdBack(w)) { pushStar(t, w); any = true; }
-                    }
-                    if (!any) return Fallback.HULL;
-                    more = true;
-                }
-            }
-            if (!more) break;
-        }
-        // 2. Lawson flips from a queue of faces that are not locally Delaunay
-        queueLen = 0;
-        stuckLen = 0;
-        for (int t = 0; t < slots; t++) {
-            if (m[8 * t] == DEAD) continue;
-            for (int j = 0; j < 4; j++) {
-                if (m[4 + 8 * t + j] > t && nonDelaunay(t, j)) push(4 * t + j);
-            }
-            if (progress != null && (t & (PROGRESS_EVERY - 1)) == PROGRESS_EVERY - 1 && !progress.update(t, slots)) {
-                tetCount = hullCount = 0;
-                throw new CancellationException("update cancelled after " + t + " of " + slots + " tetrahedra");
-            }
-        }
-        flipBudget = 64L + 8L * slots;
-        if (!flipQueue()) return Fallback.FLIP_LIMIT;
-        boolean more = false;
-        for (int k = 0; k < stuckLen; k++) {
-            int t = stuck[k] >> 2, j = stuck[k] & 3;
-            if (m[8 * t] == DEAD || !nonDelaunay(t, j)) continue;
-            if (attempt == MAX_ATTEMPTS - 1) return Fallback.STUCK;
-            int u = m[4 + 8 * t + j];
-            for (int i = 0; i < 4; i++) {
-                if (m[8 * t + i] != INFINITE) more |= holdBack(m[8 * t + i]);
-                if (m[8 * u + i] != INFINITE) more |= holdBack(m[8 * u + i]);
-            }
-        }
-        if (stuckLen == 0 || !more) break;
-        stuckAttempts++;
-        System.arraycopy(snapshot, 0, m, 0, 8 * snapSlots);
-        slots = snapSlots;
-        freeTop = 0;
-        for (int t = 0; t < slots; t++) if (m[8 * t] == DEAD) free[freeTop++] = t;
-        last = 0;
-        }
-        // 3. relocate the held-back vertices: remove each from the Delaunay tetrahedralisation and
-        //    insert it at its new position (the faces of all new cells are queued and tested)
-        for (int k = 0; k < heldLen; k++) {
-            int v = heldList[k];
-            for (int i = 0; i < stuckLen; i++) {
-                int t = stuck[i] >> 2, j = stuck[i] & 3;
-                if (m[8 * t] != DEAD && nonDelaunay(t, j)) return Fallback.STUCK; // removal needs a Delaunay mesh
-            }
-            stuckLen = 0;
-            if (!remove(v)) return Fallback.RELOCATION;
-            pts[3 * v] = xyz[3 * orig[v]];
-            pts[3 * v + 1] = xyz[3 * orig[v] + 1];
-            pts[3 * v + 2] = xyz[3 * orig[v] + 2];
-            insert(v);
-            if (mergedCount > 0) return Fallback.NEAR_DUPLICATE;
-            for (int b = 0; b < bLen; b++) for (int j = 0; j < 4; j++) push(4 * bNew[b] + j);
-            if (!flipQueue()) return Fallback.FLIP_LIMIT;
-        }
-        relocated += heldLen;
-        // faces left unflipped must have become locally Delaunay by later flips (or be gone)
-        for (int k = 0; k < stuckLen; k++) {
-            int t = stuck[k] >> 2, j = stuck[k] & 3;
-            if (m[8 * t] != DEAD && nonDelaunay(t, j)) return Fallback.STUCK;
-        }
-        // 4. as a build would merge nothing: no edge within the merge distance (nearest neighbours are edges)
-        for (int t = 0; t < slots; t++) {
-            int o = 8 * t;
-            if (m[o] == DEAD || isGhost(t)) continue;
-            int a = m[o], b = m[o + 1], c = m[o + 2], d = m[o + 3];
-            if (dist2(a, b) <= mergeDistance2 || dist2(a, c) <= mergeDistance2 || dist2(a, d) <= mergeDistance2
-                    || dist2(b, c) <= mergeDistance2 || dist2(b, d) <= mergeDistance2 || dist2(c, d) <= mergeDistance2) {
-                return Fallback.NEAR_DUPLICATE;
-            }
-        }
-        // 5. embedding certificate: every cell positive (finite ones by construction; hull cells
-        //    checked here) and one hull crossing on a ray from X: the hull is then a radial graph
-        //    around X and the tetrahedra cover its inside exactly once
-        if (!crossedOnce(n, diagonal)) return Fallback.FOLDED;
-        compact();
-        updatable = true;
-        exactCalls = Predicates.exactCalls() - exact0;
-        buildSeconds = (System.nanoTime() - t0) * 1e-9;
-        return Fallback.NONE;
-    }
-
-    /** The vertex of cell t that moved most and is not held back yet, or −1. */
-    private int fastest(int t) {
-        int o = 8 * t, best = -1;
-        double bestD = -1;
-        for (int i = 0; i < 4; i++) {
-            int v = m[o + i];
-            if (held[v]) continue;
-            double dx = pts[3 * v] - oldPts[3 * v], dy = pts[3 * v + 1] - oldPts[3 * v + 1], dz = pts[3 * v + 2] - oldPts[3 * v + 2];
-            double d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 > bestD) { bestD = d2; best = v; }
-        }
-        return best;
-    }
-
-    private void pushCheck(int t) {
-        if (checkLen == check.length) check = Arrays.copyOf(check, 2 * checkLen);
-        check[checkLen++] = t;
-    }
-
-    /** Queues the finite cells of the star of v (t is one of them) for the orientation check. */
-    private void pushStar(int t, int v) {
-        int sp = 0, sl = 0;
-        mark[t] = IN;
-        stack[sp++] = t;
-        while (sp > 0) {
-            int c = stack[--sp];
-            if (sl == starList.length) starList = Arrays.copyOf(starList, 2 * sl);
-            starList[sl++] = c;
-            if (!isGhost(c)) pushCheck(c);
-            for (int j = 0; j < 4; j++) {
-                if (m[8 * c + j] == v) continue;
-                int u = m[4 + 8 * c + j];
-                if (mark[u] != IN) {
-                    mark[u] = IN;
-                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
-                    stack[sp++] = u;
-                }
-            }
-        }
-        for (int k = 0; k < sl; k++) mark[starList[k]] = 0;
-    }
-
-    /** Holds rank v back at its previous position; true if it was not held yet. */
-    private boolean holdBack(int v) {
-        if (held[v]) return false;
-        held[v] = true;
-        if (heldLen == heldList.length) heldList = Arrays.copyOf(heldList, 2 * heldLen);
-        heldList[heldLen++] = v;
-        pts[3 * v] = oldPts[3 * v];
-        pts[3 * v + 1] = oldPts[3 * v + 1];
-        pts[3 * v + 2] = oldPts[3 * v + 2];
-        return true;
-    }
-
-    /** Flips until the queue is empty; unflippable faces go to the stuck list. False when over budget. */
-    private boolean flipQueue() {
-        while (queueLen > 0) {
-            int f = queue[--queueLen];
-            int t = f >> 2, j = f & 3;
-            if (m[8 * t] == DEAD || !nonDelaunay(t, j)) continue;
-            if (--flipBudget < 0) return false;
-            if (!flip(t, j)) {
-                if (stuckLen == stuck.length) stuck = Arrays.copyOf(stuck, 2 * stuckLen);
-                stuck[stuckLen++] = f;
-            }
-        }
-        return true;
-    }
-
-    /**
-     * Removes vertex v from the (Delaunay) mesh: its star becomes the part inside the hole of the
-     * Delaunay tetrahedralisation of its link's vertices (with the same perturbation priorities),
-     * which is the Delaunay tetrahedralisation of the remaining points there. False when the hole
-     * cannot be filled (degenerate link, or a link face missing from the hole's tetrahedralisation).
-     */
-    private boolean remove(int v) {
-        int t = locate(v);
-        if (posOrMinus(t, v) < 0) return false;
-        // the star: cells around v, by faces through v
-        int sl = 0, ll = 0, lv = 0;
-        if (linkStamp.length < n) { linkStamp = new int[n]; linkStampNow = 0; }
-        if (++linkStampNow == Integer.MAX_VALUE) { Arrays.fill(linkStamp, 0); linkStampNow = 1; }
-        int sp = 0;
-        mark[t] = IN;
-        stack[sp++] = t;
-        while (sp > 0) {
-            int c = stack[--sp];
-            if (sl == starList.length) starList = Arrays.copyOf(starList, 2 * sl);
-            starList[sl++] = c;
-            int oc = 8 * c;
-            for (int j = 0; j < 4; j++) {
-                int w = m[oc + j];
-                if (w == v) {
-                    // the link face opposite v: its outward vertices, outer cell and back index
-                    if (4 * ll + 4 > linkFaces.length) linkFaces = Arrays.copyOf(linkFaces, 2 * linkFaces.length);
-                    int[] fv = FACE[j];
-                    int out = m[4 + oc + j];
-                    linkFaces[4 * ll] = m[oc + fv[0]];
-                    linkFaces[4 * ll + 1] = m[oc + fv[1]];
-                    linkFaces[4 * ll + 2] = m[oc + fv[2]];
-                    linkFaces[4 * ll + 3] = out;
-                    if (ll == linkBack.length) linkBack = Arrays.copyOf(linkBack, 2 * ll);
-                    linkBack[ll++] = slotOf(m, 4 + 8 * out, c);
-                    continue;
-                }
-                if (w != INFINITE && linkStamp[w] != linkStampNow) {
-                    linkStamp[w] = linkStampNow;
-                    if (lv == linkVerts.length) linkVerts = Arrays.copyOf(linkVerts, 2 * lv);
-                    linkVerts[lv++] = w;
-                }
-                int u = m[4 + oc + j];
-                if (mark[u] != IN) {
-                    mark[u] = IN;
-                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
-                    stack[sp++] = u;
-                }
-            }
-        }
-        for (int k = 0; k < sl; k++) mark[starList[k]] = 0;
-        // the hole's Delaunay tetrahedralisation, perturbed with the same priorities (input indices)
-        if (holeXyz.length < 3 * lv) { holeXyz = new double[3 * lv + 48]; holePrio = new int[lv + 16]; }
-        for (int k = 0; k < lv; k++) {
-            int w = linkVerts[k];
-            holeXyz[3 * k] = pts[3 * w]; holeXyz[3 * k + 1] = pts[3 * w + 1]; holeXyz[3 * k + 2] = pts[3 * w + 2];
-            holePrio[k] = prio[w];
-        }
-        Delaunay h = hole == null ? (hole = new Delaunay()) : hole;
-        h.priority = holePrio;
-        h.owner = linkVerts;
-        try {
-            h.build(holeXyz, lv, 0, null);
-        } catch (DegeneratePointSetException e) {
-            return false;
-        }
-        if (h.mergedCount > 0) return false;
-        // hole cells: those behind each link face (same outward orientation), then a flood fill
-        // that does not cross link faces
-        if (h.mark.length > holeSeen.length) holeSeen = new byte[h.mark.length];
-        Arrays.fill(holeSeen, 0, h.slots, (byte) 0);
-        int hl = 0;
-        if (holeCell.length < ll) holeCell = new int[2 * ll];
-        faceTable(h);
-        for (int f = 0; f < ll; f++) {
-            int found = findFace(linkFaces[4 * f], linkFaces[4 * f + 1], linkFaces[4 * f + 2]);
-            if (found < 0) return false;
-            int g = found >> 2;
-            holeSeen[g] |= (byte) (1 << (found & 3));
-            holeCell[f] = found;
-        }
-        // flood fill: 0x10 marks a hole cell
-        sp = 0;
-        for (int f = 0; f < ll; f++) {
-            int g = holeCell[f] >> 2;
-            if ((holeSeen[g] & 0x10) == 0) {
-                holeSeen[g] |= 0x10;
-                if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
-                stack[sp++] = g;
-            }
-        }
-        while (sp > 0) {
-            int g = stack[--sp];
-            if (hl == holeList.length) holeList = Arrays.copyOf(holeList, 2 * hl);
-            holeList[hl++] = g;
-            for (int q = 0; q < 4; q++) {
-                if ((holeSeen[g] & (1 << q)) != 0) continue;
-                int u = h.m[4 + 8 * g + q];
-                if ((holeSeen[u] & 0x10) == 0) {
-                    holeSeen[u] |= 0x10;
-                    if (sp == stack.length) stack = Arrays.copyOf(stack, 2 * sp);
-                    stack[sp++] = u;
-                }
-            }
-        }
-        // replace the star by the hole cells
-        for (int k = 0; k < sl; k++) {
-            m[8 * starList[k]] = DEAD;
-            free[freeTop++] = starList[k];
-        }
-        if (holeSlot.length < h.slots) holeSlot = new int[h.slots + 64];
-        for (int k = 0; k < hl; k++) {
-            int g = holeList[k];
-            int s = newSlot();
-            holeSlot[g] = s;
-            mark[s] = 0;
-            for (int i = 0; i < 4; i++) m[8 * s + i] = h.rankToMain(h.m[8 * g + i]);
-        }
-        for (int k = 0; k < hl; k++) {
-            int g = holeList[k], s = holeSlot[g];
-            for (int q = 0; q < 4; q++) {
-                if ((holeSeen[g] & (1 << q)) == 0) m[4 + 8 * s + q] = holeSlot[h.m[4 + 8 * g + q]];
-                push(4 * s + q);
-            }
-        }
-        for (int f = 0; f < ll; f++) {
-            int g = holeCell[f] >> 2, q = holeCell[f] & 3, s = holeSlot[g];
-            int out = linkFaces[4 * f + 3];
-            m[4 + 8 * s + q] = out;
-            m[4 + 8 * out + linkBack[f]] = s;
-        }
-        last = holeSlot[holeList[0]];
-        return true;
-    }
-
-    /**
-     * Fills the oriented-face table with every face of the hole tetrahedralisation h: its three
-     * vertices (main ranks, outward order, rotated to start at the smallest) and 4·cell + face.
-     */
-    private void faceTable(Delaunay h) {
-        int need = 8 * h.slots;
-        if (fVal.length < need) {
-            int cap = Integer.highestOneBit(need - 1) << 1;
-            fTri = new int[3 * cap];
-            fVal = new int[cap];
-            fStamp = new int[cap];
-            fStampNow = 0;
-        }
-        if (++fStampNow == Integer.MAX_VALUE) { Arrays.fill(fStamp, 0); fStampNow = 1; }
-        int mask = fVal.length - 1;
-        for (int g = 0; g < h.slots; g++) {
-            int og = 8 * g;
-            if (h.m[og] == DEAD) continue;
-            for (int q = 0; q < 4; q++) {
-                int[] fv = FACE[q];
-                int x = h.rankToMain(h.m[og + fv[0]]), y = h.rankToMain(h.m[og + fv[1]]), z = h.rankToMain(h.m[og + fv[2]]);
-                if (y < x && y < z) { int t = x; x = y; y = z; z = t; } else if (z < x && z < y) { int t = z; z = y; y = x; x = t; }
-                int k = faceHash(x, y, z) & mask;
-                while (fStamp[k] == fStampNow) k = (k + 1) & mask;
-                fStamp[k] = fStampNow;
-                fTri[3 * k] = x; fTri[3 * k + 1] = y; fTri[3 * k + 2] = z;
-                fVal[k] = 4 * g + q;
-            }
-        }
-    }
-
-    /** The 4·cell + face of the oriented face (a, b, c) in the face table, or −1. */
-    private int findFace(int a, int b, int c) {
-        int x = a, y = b, z = c;
-        if (y < x && y < z) { x = b; y = c; z = a; } else if (z < x && z < y) { x = c; y = a; z = b; }
-        int mask = fVal.length - 1;
-        for (int k = faceHash(x, y, z) & mask; fStamp[k] == fStampNow; k = (k + 1) & mask) {
-            if (fTri[3 * k] == x && fTri[3 * k + 1] == y && fTri[3 * k + 2] == z) return fVal[k];
-        }
-        return -1;
-    }
-
-    private static int faceHash(int x, int y, int z) {
-        long k = (x * 0x9E3779B97F4A7C15L) ^ (y * 0xC2B2AE3D27D4EB4FL) ^ (z * 0x165667B19E3779F9L);
-        return (int) (k ^ (k >>> 29) ^ (k >>> 47));
+        repairer.update(xyz, n, mergeDistance, progress);
     }
 
     /** The main mesh's rank of this (hole) instance's vertex rank r; INFINITE stays. */
-    private int rankToMain(int r) {
+    int rankToMain(int r) {
         return r == INFINITE ? INFINITE : owner[orig[r]];
-    }
-
-    /** Position of v in cell t, or −1. */
-    private int posOrMinus(int t, int v) {
-        int o = 8 * t;
-        return m[o] == v ? 0 : m[o + 1] == v ? 1 : m[o + 2] == v ? 2 : m[o + 3] == v ? 3 : -1;
-    }
-
-    private void push(int f) {
-        if (queueLen == queue.length) queue = Arrays.copyOf(queue, 2 * queueLen);
-        queue[queueLen++] = f;
-    }
-
-    /**
-     * Puts X at rank n: the centroid of the tetrahedron containing the points' mean, checked to be
-     * strictly inside it (exact). False when that fails (a degenerate reference: rebuild).
-     */
-    private boolean chooseReference(int n) {
-        refRank = n;
-        double sx = 0, sy = 0, sz = 0;
-        for (int r = 0; r < n; r++) { sx += pts[3 * r]; sy += pts[3 * r + 1]; sz += pts[3 * r + 2]; }
-        int x3 = 3 * n;
-        pts[x3] = sx / n; pts[x3 + 1] = sy / n; pts[x3 + 2] = sz / n;
-        int t = locate(n);
-        int ip = infinitePosition(t);
-        if (ip >= 0) t = m[4 + 8 * t + ip];
-        int o = 8 * t;
-        int a = 3 * m[o], b = 3 * m[o + 1], c = 3 * m[o + 2], d = 3 * m[o + 3];
-        pts[x3] = (pts[a] + pts[b] + pts[c] + pts[d]) * 0.25;
-        pts[x3 + 1] = (pts[a + 1] + pts[b + 1] + pts[c + 1] + pts[d + 1]) * 0.25;
-        pts[x3 + 2] = (pts[a + 2] + pts[b + 2] + pts[c + 2] + pts[d + 2]) * 0.25;
-        int va = m[o], vb = m[o + 1], vc = m[o + 2], vd = m[o + 3];
-        return Predicates.orient(pts, n, vb, vc, vd) > 0 && Predicates.orient(pts, va, n, vc, vd) > 0
-                && Predicates.orient(pts, va, vb, n, vd) > 0 && Predicates.orient(pts, va, vb, vc, n) > 0;
-    }
-
-    /**
-     * Orientation sign of the tetrahedron (a, b, c, d) as a cell of the triangulated 3-sphere:
-     * orient3d for a finite one; for one with the infinite vertex, positive when X lies strictly on
-     * the inner side of its hull face (orient3d with X in place of the infinite vertex negative).
-     */
-    private int sign(int a, int b, int c, int d) {
-        double s;
-        if (a == INFINITE) s = -Predicates.orient(pts, refRank, b, c, d);
-        else if (b == INFINITE) s = -Predicates.orient(pts, a, refRank, c, d);
-        else if (c == INFINITE) s = -Predicates.orient(pts, a, b, refRank, d);
-        else if (d == INFINITE) s = -Predicates.orient(pts, a, b, c, refRank);
-        else s = Predicates.orient(pts, a, b, c, d);
-        return s > 0 ? 1 : s < 0 ? -1 : 0;
-    }
-
-    /** Sign of tetrahedron t with its vertex at position p replaced by w. */
-    private int signReplaced(int t, int p, int w) {
-        int o = 8 * t;
-        return sign(p == 0 ? w : m[o], p == 1 ? w : m[o + 1], p == 2 ? w : m[o + 2], p == 3 ? w : m[o + 3]);
-    }
-
-    /** Whether face j of t is not locally Delaunay: the far vertex of its neighbour conflicts with t. */
-    private boolean nonDelaunay(int t, int j) {
-        int u = m[4 + 8 * t + j];
-        int e = m[8 * u + slotOf(m, 4 + 8 * u, t)];
-        return e != INFINITE && conflict(t, e);
-    }
-
-    /** Position of vertex v in tetrahedron t (it must be there). */
-    private int posOf(int t, int v) {
-        return slotOf(m, 8 * t, v);
-    }
-
-    /**
-     * Tries to flip face j of t away: 2-3 when the segment between the two apexes crosses the face,
-     * 3-2 when it passes beyond an edge of degree 3, 4-4 when it meets an edge of degree 4 (four
-     * coplanar vertices); each only when all new tetrahedra are positive. False when none applies.
-     */
-    private boolean flip(int t, int j) {
-        int o = 8 * t;
-        int u = m[4 + o + j];
-        int e = m[8 * u + slotOf(m, 4 + 8 * u, t)];
-        int neg = -1, zero = -1, nNeg = 0, nZero = 0;
-        for (int p = 0; p < 4; p++) {
-            if (p == j) continue;
-            int s = signReplaced(t, p, e);
-            if (s < 0) { nNeg++; neg = p; } else if (s == 0) { nZero++; zero = p; }
-        }
-        if (nNeg == 0 && nZero == 0) {
-            // 2-3: the three new cells are t with one face vertex replaced by e
-            for (int p = 0; p < 4; p++) {
-                if (p == j) continue;
-                int x = m[o + p];
-                if (m[4 + o + p] == m[4 + 8 * u + posOf(u, x)]) return false; // an edge of degree 3: not a 2-3
-            }
-            rOld[0] = t; rOld[1] = u;
-            int k = 0;
-            for (int p = 0; p < 4; p++) {
-                if (p == j) continue;
-                replaced(t, p, e, k++);
-            }
-            retriangulate(2, 3);
-            flips23++;
-            return true;
-        }
-        int p = nNeg == 1 && nZero == 0 ? neg : nNeg == 0 && nZero == 1 ? zero : -1;
-        if (p < 0) return false;
-        int x = m[o + p];
-        // the edge (a, b): the face's vertices other than x
-        int pa = -1, pb = -1;
-        for (int q = 0; q < 4; q++) if (q != j && q != p) { if (pa < 0) pa = q; else pb = q; }
-        int t4 = m[4 + o + p];                 // across the face (a, b, d) of t
-        int t3 = m[4 + 8 * u + posOf(u, x)];   // across the face (a, b, e) of u
-        if (nNeg == 1) {
-            if (t3 != t4) return false;        // the edge has degree > 3
-            replaced(t, pa, e, 0);
-            replaced(t, pb, e, 1);
-            if (sign(rNewV[0], rNewV[1], rNewV[2], rNewV[3]) <= 0 || sign(rNewV[4], rNewV[5], rNewV[6], rNewV[7]) <= 0) return false;
-            rOld[0] = t; rOld[1] = u; rOld[2] = t3;
-            retriangulate(3, 2);
-            flips32++;
-            return true;
-        }
-        // 4-4: (a, b, d, e) coplanar; the edge must have degree 4 with the ring d, f, e around it
-        if (t3 == t4) return false;
-        int f = m[8 * t4 + slotOf(m, 4 + 8 * t4, t)];
-        int f3 = m[8 * t3 + slotOf(m, 4 + 8 * t3, u)];
-        if (f != f3) return false;
-        int d = m[o + j];
-        if (m[4 + 8 * t4 + posOf(t4, d)] != t3) return false;
-        replaced(t, pa, e, 0);
-        replaced(t, pb, e, 1);
-        int va = m[o + pa], vb = m[o + pb];
-        replaced(t4, posOf(t4, va), e, 2);
-        replaced(t4, posOf(t4, vb), e, 3);
-        for (int k = 0; k < 4; k++) {
-            if (sign(rNewV[4 * k], rNewV[4 * k + 1], rNewV[4 * k + 2], rNewV[4 * k + 3]) <= 0) return false;
-        }
-        rOld[0] = t; rOld[1] = u; rOld[2] = t3; rOld[3] = t4;
-        retriangulate(4, 4);
-        flips44++;
-        return true;
-    }
-
-    /** New cell k: the vertices of t with position p replaced by w. */
-    private void replaced(int t, int p, int w, int k) {
-        int o = 8 * t;
-        for (int i = 0; i < 4; i++) rNewV[4 * k + i] = i == p ? w : m[o + i];
-    }
-
-    /**
-     * Replaces the cells rOld[0..kOld) by the cells rNewV[0..kNew) (same region, same outer
-     * faces): reuses the old slots, links the new cells to each other and to the outer neighbours,
-     * and queues the new cells' outer faces for the Delaunay test.
-     */
-    private void retriangulate(int kOld, int kNew) {
-        for (int a = 0; a < kOld; a++) {
-            int s = rOld[a], os = 8 * s;
-            for (int i = 0; i < 4; i++) {
-                rOldV[4 * a + i] = m[os + i];
-                int nb = m[4 + os + i];
-                boolean inner = false;
-                for (int b = 0; b < kOld; b++) inner |= rOld[b] == nb;
-                rExt[4 * a + i] = inner ? -1 : nb;
-                rBack[4 * a + i] = inner ? -1 : slotOf(m, 4 + 8 * nb, s);
-            }
-        }
-        for (int b = 0; b < kNew; b++) rNewSlot[b] = b < kOld ? rOld[b] : newSlot();
-        for (int a = kNew; a < kOld; a++) {
-            m[8 * rOld[a]] = DEAD;
-            free[freeTop++] = rOld[a];
-        }
-        for (int b = 0; b < kNew; b++) {
-            int ob = 8 * rNewSlot[b];
-            for (int i = 0; i < 4; i++) {
-                m[ob + i] = rNewV[4 * b + i];
-                m[4 + ob + i] = -1;
-            }
-            mark[rNewSlot[b]] = 0;
-        }
-        for (int b = 0; b < kNew; b++) {
-            int sb = rNewSlot[b], ob = 8 * sb;
-            for (int p = 0; p < 4; p++) {
-                if (m[4 + ob + p] >= 0) continue;
-                boolean linked = false;
-                for (int c = b + 1; c < kNew && !linked; c++) {
-                    for (int q = 0; q < 4; q++) {
-                        if (sameFace(rNewV, 4 * b, p, rNewV, 4 * c, q)) {
-                            m[4 + ob + p] = rNewSlot[c];
-                            m[4 + 8 * rNewSlot[c] + q] = sb;
-                            push(4 * sb + p); // locally Delaunay in theory; tested, as the certificate needs every face
-                            linked = true;
-                            break;
-                        }
-                    }
-                }
-                for (int a = 0; a < kOld && !linked; a++) {
-                    for (int i = 0; i < 4; i++) {
-                        int out = rExt[4 * a + i];
-                        if (out >= 0 && sameFace(rNewV, 4 * b, p, rOldV, 4 * a, i)) {
-                            m[4 + ob + p] = out;
-                            m[4 + 8 * out + rBack[4 * a + i]] = sb;
-                            push(4 * sb + p);
-                            linked = true;
-                            break;
-                        }
-                    }
-                }
-                if (!linked) throw new IllegalStateException("flip: a face of a new tetrahedron has no neighbour");
-            }
-        }
-    }
-
-    /** Whether face p of the cell at x[ox..ox+4) and face q of the cell at y[oy..oy+4) have the same vertices. */
-    private static boolean sameFace(int[] x, int ox, int p, int[] y, int oy, int q) {
-        for (int i = 0; i < 4; i++) {
-            if (i == p) continue;
-            int v = x[ox + i];
-            boolean found = false;
-            for (int k = 0; k < 4; k++) if (k != q && y[oy + k] == v) { found = true; break; }
-            if (!found) return false;
-        }
-        return true;
-    }
-
-    /**
-     * Whether every hull cell is positive (X inside its face) and a ray from X crosses the hull
-     * exactly once (exact predicates; up to three fixed directions are tried when one grazes an
-     * edge or vertex).
-     */
-    private boolean crossedOnce(int n, double diagonal) {
-        double[] dirs = {0.5773502691896258, 0.6123724356957945, 0.5400617248673217,
-                -0.6810052246069774, 0.2867927994302826, 0.6737397351596305,
-                0.1419563476584467, -0.8703882797784892, 0.4714045207910317};
-        int x3 = 3 * n, y = n + 1, y3 = 3 * y;
-        // every hull cell positive: X strictly on the inner side of its face (cells made by flips
-        // were checked when made; those made by removal and insertion are checked here)
-        for (int g = 0; g < slots; g++) {
-            int o = 8 * g;
-            if (m[o] == DEAD || !isGhost(g)) continue;
-            if (sign(m[o], m[o + 1], m[o + 2], m[o + 3]) <= 0) return false;
-        }
-        double len = 2 * diagonal; // X is inside the bounding box: Y is outside it
-        for (int k = 0; k < 3; k++) {
-            pts[y3] = pts[x3] + len * dirs[3 * k];
-            pts[y3 + 1] = pts[x3 + 1] + len * dirs[3 * k + 1];
-            pts[y3 + 2] = pts[x3 + 2] + len * dirs[3 * k + 2];
-            int count = 0;
-            boolean grazed = false;
-            for (int g = 0; g < slots && !grazed; g++) {
-                int o = 8 * g;
-                if (m[o] == DEAD) continue;
-                int ip = infinitePosition(g);
-                if (ip < 0) continue;
-                // Y strictly beyond the hull face (X is strictly inside: checked on every ghost)
-                double sy = Predicates.orient(pts, ip == 0 ? y : m[o], ip == 1 ? y : m[o + 1], ip == 2 ? y : m[o + 2], ip == 3 ? y : m[o + 3]);
-                if (sy < 0) continue;
-                if (sy == 0) { grazed = true; break; }
-                int[] fv = FACE[ip];
-                int p = m[o + fv[0]], q = m[o + fv[1]], r = m[o + fv[2]];
-                double s1 = Predicates.orient(pts, n, y, p, q), s2 = Predicates.orient(pts, n, y, q, r), s3 = Predicates.orient(pts, n, y, r, p);
-                boolean pos = s1 >= 0 && s2 >= 0 && s3 >= 0, negv = s1 <= 0 && s2 <= 0 && s3 <= 0;
-                if (!pos && !negv) continue;
-                if (s1 == 0 || s2 == 0 || s3 == 0) { grazed = true; break; }
-                count++;
-            }
-            if (!grazed) return count == 1;
-        }
-        return false;
     }
 
     // ------------------------------------------------------------------ ordering
@@ -1207,7 +502,7 @@ public final class Delaunay {
         }
     }
 
-    private int newSlot() {
+    int newSlot() {
         if (freeTop > 0) return free[--freeTop];
         if (slots == mark.length) ensureSlotCapacity(slots + (slots >> 1) + 64);
         return slots++;
@@ -1218,12 +513,12 @@ public final class Delaunay {
         m[o] = a; m[o + 1] = b; m[o + 2] = c; m[o + 3] = d;
     }
 
-    private boolean isGhost(int t) {
+    boolean isGhost(int t) {
         int o = 8 * t;
         return m[o] == INFINITE || m[o + 1] == INFINITE || m[o + 2] == INFINITE || m[o + 3] == INFINITE;
     }
 
-    private int infinitePosition(int t) {
+    int infinitePosition(int t) {
         int o = 8 * t;
         if (m[o] == INFINITE) return 0;
         if (m[o + 1] == INFINITE) return 1;
@@ -1233,7 +528,7 @@ public final class Delaunay {
 
     // ------------------------------------------------------------------ initial simplex
 
-    private double dist2(int r, int s) {
+    double dist2(int r, int s) {
         double ddx = pts[3 * r] - pts[3 * s], ddy = pts[3 * r + 1] - pts[3 * s + 1], ddz = pts[3 * r + 2] - pts[3 * s + 2];
         return ddx * ddx + ddy * ddy + ddz * ddz;
     }
@@ -1326,7 +621,7 @@ public final class Delaunay {
 
     // ------------------------------------------------------------------ insertion
 
-    private void insert(int v) {
+    void insert(int v) {
         int t = locate(v);
         int dup = nearVertex(t, v);
         if (dup >= 0) { merge(v, dup); return; }
@@ -1471,7 +766,7 @@ public final class Delaunay {
     }
 
     /** Position (0..3) of x among a[o..o+3], assuming it is there; branch-free. */
-    private static int slotOf(int[] a, int o, int x) {
+    static int slotOf(int[] a, int o, int x) {
         return (a[o + 1] == x ? 1 : 0) + (a[o + 2] == x ? 2 : 0) + (a[o + 3] == x ? 3 : 0);
     }
 
@@ -1499,7 +794,7 @@ public final class Delaunay {
     }
 
     /** Whether v is in conflict with (inside the perturbed circumsphere of) tetrahedron t. */
-    private boolean conflict(int t, int v) {
+    boolean conflict(int t, int v) {
         conflictTests++;
         int o = 8 * t;
         int a = m[o], b = m[o + 1], c = m[o + 2], d = m[o + 3];
@@ -1524,7 +819,7 @@ public final class Delaunay {
      * A tetrahedron in conflict with v: the finite one containing it, or a ghost whose hull face v
      * is strictly beyond. Remembering stochastic walk from the last created tetrahedron.
      */
-    private int locate(int v) {
+    int locate(int v) {
         int t = last;
         if (m[8 * t] == DEAD) t = anyLive();
         int ip = infinitePosition(t);
@@ -1589,7 +884,7 @@ public final class Delaunay {
      * Numbers finite tetrahedra 0..T−1 and hull faces 0..H−1 in slot order, writes hull faces,
      * then writes the finite tetrahedra with input indices and remapped neighbours.
      */
-    private void compact() {
+    void compact() {
         int nt = 0, nh = 0;
         for (int t = 0; t < slots; t++) {
             if (m[8 * t] == DEAD) { free[t] = Integer.MIN_VALUE; continue; }
