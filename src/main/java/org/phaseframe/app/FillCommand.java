@@ -184,8 +184,7 @@ final class FillCommand implements Main.Command {
         double span = Math.max(mesh.bounds().maxX() - mesh.bounds().minX(), mesh.bounds().maxY() - mesh.bounds().minY());
         double deflectionLimit = Double.isNaN(deflectionArg) ? span / Sizing.SPAN_RATIO : deflectionArg;
         Sizing sizing = new Sizing(StructureJson.bundledCatalogue(), deflectionLimit, Sizing.DEFAULT_ITERATIONS);
-        // The frame as designed: the support regions (with --support-radius), and, when it is sized or
-        // drives the freeze-thaw, without the weak nodes a designer would not accept as joints.
+        // Sized or analysis-driven frames lose the weak nodes a designer would not accept as joints.
         boolean design = size || strainFrom.equals("analysis");
         long t1 = System.nanoTime();
 
