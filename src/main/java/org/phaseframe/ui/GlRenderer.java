@@ -9,7 +9,7 @@ import org.phaseframe.sim.Emitter;
 
 /**
  * Draws a {@link Snapshot} with raw OpenGL buffers (VBOs for positions, colours and sizes; index
- * buffers for the DT edges), one small GLSL 1.20 program for points and lines. Buffers are uploaded
+ * buffers for the DT edges), two small GLSL 1.20 programs (round points; flat lines and faces). Buffers are uploaded
  * only when the snapshot's arrays changed (they are shared between snapshots when unchanged).
  * Measured on software OpenGL about twice as fast as Processing's own line drawing.
  *
@@ -37,15 +37,24 @@ final class GlRenderer {
                 gl_PointSize = aSize;
             }
             """;
-    private static final String FRAGMENT = """
+    /** Round points: fragments outside the disc are discarded. */
+    private static final String FRAGMENT_ROUND = """
             #version 120
-            uniform int uRound;
             varying vec4 vColor;
             void main() {
-                if (uRound == 1) {
-                    vec2 c = gl_PointCoord - vec2(0.5);
-                    if (dot(c, c) > 0.25) discard;
-                }
+                vec2 c = gl_PointCoord - vec2(0.5);
+                if (dot(c, c) > 0.25) discard;
+                gl_FragColor = vColor;
+            }
+            """;
+    /**
+     * Lines and faces: a program of their own with neither {@code discard} nor a branch, so that
+     * llvmpipe's shader for the ≈ 30,000 member lines is the plainest it can be (docs/benchmarks-ui.md).
+     */
+    private static final String FRAGMENT_FLAT = """
+            #version 120
+            varying vec4 vColor;
+            void main() {
                 gl_FragColor = vColor;
             }
             """;
@@ -54,7 +63,7 @@ final class GlRenderer {
     static final int TRACE_LENGTH = 100;
     private static final float[] WIDTHS = {1f, 2f, 3.5f, 5f};
 
-    private int program, uMvp, uRound, vao;
+    private int flat, round, uMvpFlat, uMvpRound, vao;
     private final int[] ids = new int[16];
     private int posVbo, colVbo, sizeVbo, membersIbo, hiddenIbo, othersIbo, selIbo, springVbo, volVbo, volColVbo, normVbo, emitVbo, traceVbo;
     private boolean ready;
@@ -82,19 +91,10 @@ final class GlRenderer {
 
     /** Compiles the program and creates the buffers; call once with a current context. */
     void init(GL2 gl) {
-        program = gl.glCreateProgram();
-        int vs = shader(gl, GL2.GL_VERTEX_SHADER, VERTEX), fs = shader(gl, GL2.GL_FRAGMENT_SHADER, FRAGMENT);
-        gl.glAttachShader(program, vs);
-        gl.glAttachShader(program, fs);
-        gl.glBindAttribLocation(program, A_POS, "aPos");
-        gl.glBindAttribLocation(program, A_COLOR, "aColor");
-        gl.glBindAttribLocation(program, A_SIZE, "aSize");
-        gl.glLinkProgram(program);
-        int[] ok = new int[1];
-        gl.glGetProgramiv(program, GL2.GL_LINK_STATUS, ok, 0);
-        if (ok[0] == 0) throw new IllegalStateException("viewport shader did not link: " + programLog(gl));
-        uMvp = gl.glGetUniformLocation(program, "uMvp");
-        uRound = gl.glGetUniformLocation(program, "uRound");
+        flat = program(gl, FRAGMENT_FLAT);
+        round = program(gl, FRAGMENT_ROUND);
+        uMvpFlat = gl.glGetUniformLocation(flat, "uMvp");
+        uMvpRound = gl.glGetUniformLocation(round, "uMvp");
         gl.glGenBuffers(ids.length, ids, 0);
         int k = 0;
         posVbo = ids[k++];
@@ -132,9 +132,10 @@ final class GlRenderer {
         gl.glEnable(GL2.GL_VERTEX_PROGRAM_POINT_SIZE);
         gl.glEnable(GL2.GL_POINT_SPRITE);
         gl.glDisable(GL.GL_BLEND);
-        gl.glUseProgram(program);
-        gl.glUniformMatrix4fv(uMvp, 1, false, cam.matrix(), 0);
-        gl.glUniform1i(uRound, 0);
+        gl.glUseProgram(round);
+        gl.glUniformMatrix4fv(uMvpRound, 1, false, cam.matrix(), 0);
+        gl.glUseProgram(flat);
+        gl.glUniformMatrix4fv(uMvpFlat, 1, false, cam.matrix(), 0);
         if (s != null && s.volume() != null) {
             upload(gl, s, o, sel);
             drawScene(gl, s, o, emitterOverride != null ? emitterOverride : s.emitter());
@@ -378,7 +379,7 @@ final class GlRenderer {
             gl.glBindBuffer(GL.GL_ARRAY_BUFFER, sizeVbo);
             gl.glEnableVertexAttribArray(A_SIZE);
             gl.glVertexAttribPointer(A_SIZE, 1, GL.GL_FLOAT, false, 0, 0);
-            gl.glUniform1i(uRound, 1);
+            gl.glUseProgram(round);
             gl.glDrawArrays(GL.GL_POINTS, 0, n);
             gl.glDisableVertexAttribArray(A_SIZE);
             gl.glDisableVertexAttribArray(A_COLOR);
@@ -388,7 +389,7 @@ final class GlRenderer {
                 gl.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, selIbo);
                 gl.glDrawElements(GL.GL_POINTS, selCount, GL.GL_UNSIGNED_INT, 0);
             }
-            gl.glUniform1i(uRound, 0);
+            gl.glUseProgram(flat);
         }
         if (o.traces && traceFill > 1) drawTraces(gl);
         if (o.emitter && emitter != null) drawEmitter(gl, emitter);
@@ -513,6 +514,21 @@ final class GlRenderer {
         gl.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, (long) Math.max(1, count) * Integer.BYTES, count == 0 ? null : ibuf, GL2.GL_STREAM_DRAW);
     }
 
+    /** Links the shared vertex shader with {@code fragment}; attribute locations fixed. */
+    private static int program(GL2 gl, String fragment) {
+        int p = gl.glCreateProgram();
+        gl.glAttachShader(p, shader(gl, GL2.GL_VERTEX_SHADER, VERTEX));
+        gl.glAttachShader(p, shader(gl, GL2.GL_FRAGMENT_SHADER, fragment));
+        gl.glBindAttribLocation(p, A_POS, "aPos");
+        gl.glBindAttribLocation(p, A_COLOR, "aColor");
+        gl.glBindAttribLocation(p, A_SIZE, "aSize");
+        gl.glLinkProgram(p);
+        int[] ok = new int[1];
+        gl.glGetProgramiv(p, GL2.GL_LINK_STATUS, ok, 0);
+        if (ok[0] == 0) throw new IllegalStateException("viewport shader did not link: " + programLog(gl, p));
+        return p;
+    }
+
     private static int shader(GL2 gl, int type, String src) {
         int sh = gl.glCreateShader(type);
         gl.glShaderSource(sh, 1, new String[] {src}, null, 0);
@@ -529,7 +545,7 @@ final class GlRenderer {
         return sh;
     }
 
-    private String programLog(GL2 gl) {
+    private static String programLog(GL2 gl, int program) {
         int[] len = new int[1];
         gl.glGetProgramiv(program, GL2.GL_INFO_LOG_LENGTH, len, 0);
         byte[] log = new byte[Math.max(1, len[0])];
