@@ -88,16 +88,27 @@ public final class Simulation {
     // cache generation; -1 when none), so that a pair still listed reads them in sequence instead of
     // probing the hash table: the same answers, since each pair is looked up once per step and a
     // clear bumps the generation. Derived state, not exported.
+    // Write-back: a copy recomputed after going stale is not written to the table at once (that
+    // write, a cache miss into the 16 MB table, cost as much as the probe it replaced) but marked
+    // dirty; it is written when the pair leaves the copies (no longer listed, or ruled out by the
+    // surface distances) and before the table is exported. Its key is always in the table already
+    // (a copy is only made from an entry of the table in its generation), so the table's keys, slots
+    // and size, hence its clears, are those of writing at once; only values of pairs that are
+    // carried along, and so never probed, lag behind.
     private int[] memoStart = new int[1], memoOther = new int[0], memoGen = new int[0];
     private double[] memoValue = new double[0], memoOdometer = new double[0];
+    private boolean[] memoDirty = new boolean[0];
     private int[] curGen = new int[0];
     private double[] curValue = new double[0], curOdometer = new double[0];
+    private boolean[] curDirty = new boolean[0];
     private int[] where = new int[0], whereStamp = new int[0];
     private int whereClock;
     private CrossingCache memoCache;
     private int memoN = -1;
     /** Whether repulsion reads the copies (false: always probe the table); for the equivalence test. */
     boolean pairMemo = true;
+    /** Dirty copies written back into the crossing cache so far (a diagnostic for the equivalence test). */
+    long writeBacks;
 
     /** Travel (in spacings) of a pair's two particles after which its cached outside length is recomputed. */
     static final double CROSSING_STALENESS = 0.05;
@@ -431,11 +442,12 @@ public final class Simulation {
         int pairs = topo.buildPairs(k, false);
         final int[] start = topo.pairStart(), other = topo.pairOther();
         final double[] x = p.x, y = p.y, z = p.z, fx = p.fx, fy = p.fy, fz = p.fz;
-        if (curGen.length < pairs || curValue.length < pairs || curOdometer.length < pairs) {
+        if (curGen.length < pairs || curValue.length < pairs || curOdometer.length < pairs || curDirty.length < pairs) {
             int cap = pairs + pairs / 4;
             curGen = new int[cap];
             curValue = new double[cap];
             curOdometer = new double[cap];
+            curDirty = new boolean[cap];
         }
         if (where.length < n) {
             where = new int[n];
@@ -444,6 +456,7 @@ public final class Simulation {
         }
         final CrossingCache cache = crossingCache;
         boolean memo = pairMemo && extra > 0 && memoCache == cache && memoN == n;
+        if (!memo) writeBackCopies(); // the table must hold every value it is probed for
         for (int i = 0; i < n; i++) {
             if (i % CHECKPOINT_PARTICLES == CHECKPOINT_PARTICLES - 1) {
                 checkpoint.run();
@@ -481,33 +494,39 @@ public final class Simulation {
                 if (extra > 0 && (sd[i] - sl[i]) + (sd[j] - sl[j]) <= d) {
                     double travel = od[i] + od[j];
                     int gen = cache.generation();
-                    int slot = Integer.MIN_VALUE; // not probed
                     double out;
                     int m = memo && whereStamp[j] == stamp ? where[j] : -1;
                     if (m >= 0 && memoGen[m] == gen) {
                         out = cache.getCopy(memoValue[m], memoOdometer[m], travel, staleness);
-                        if (!Double.isNaN(out)) {
+                        if (Double.isNaN(out)) { // stale: recomputed, kept in the copy only (written back later)
+                            crossingTests++;
+                            out = frame.outsideLength(boundary, xyz, i, j);
+                            curValue[q] = out;
+                            curOdometer[q] = travel;
+                            curDirty[q] = true;
+                        } else {
                             curValue[q] = out;
                             curOdometer[q] = memoOdometer[m];
-                            curGen[q] = gen;
+                            curDirty[q] = memoDirty[m];
                         }
+                        curGen[q] = gen;
+                        memoDirty[m] = false; // carried: its value now lives in the new copy
                     } else {
-                        slot = cache.find(i, j);
+                        int slot = cache.find(i, j);
                         out = cache.get(slot, travel, staleness);
                         if (!Double.isNaN(out)) {
                             curValue[q] = out;
                             curOdometer[q] = cache.odometerAt(slot);
                             curGen[q] = gen;
+                        } else {
+                            crossingTests++;
+                            out = frame.outsideLength(boundary, xyz, i, j);
+                            cache.put(slot, i, j, out, travel);
+                            curValue[q] = out;
+                            curOdometer[q] = travel;
+                            curGen[q] = cache.generation();
                         }
-                    }
-                    if (Double.isNaN(out)) {
-                        crossingTests++;
-                        out = frame.outsideLength(boundary, xyz, i, j);
-                        if (slot == Integer.MIN_VALUE) slot = cache.find(i, j);
-                        cache.put(slot, i, j, out, travel);
-                        curValue[q] = out;
-                        curOdometer[q] = travel;
-                        curGen[q] = cache.generation();
+                        curDirty[q] = false;
                     }
                     eff += extra * out;
                 }
@@ -522,6 +541,7 @@ public final class Simulation {
                 fz[j] -= s * dz;
             }
         }
+        if (memo) writeBackCopies(); // the copies not carried into this step's
         // keep this step's pair list and copies for the next step
         if (memoStart.length < n + 1) memoStart = new int[n + 1];
         System.arraycopy(start, 0, memoStart, 0, n + 1);
@@ -530,8 +550,29 @@ public final class Simulation {
         int[] g = memoGen; memoGen = curGen; curGen = g; // swapped; regrown above when too short
         double[] v = memoValue; memoValue = curValue; curValue = v;
         double[] o = memoOdometer; memoOdometer = curOdometer; curOdometer = o;
+        boolean[] w = memoDirty; memoDirty = curDirty; curDirty = w;
         memoCache = cache;
         memoN = n;
+    }
+
+    /**
+     * Writes the dirty copies of the last repulsion that are still valid (their generation is the
+     * cache's) into the crossing cache and marks them clean. Their keys are in the table, so this
+     * changes values only, never the table's keys, size or slots.
+     */
+    private void writeBackCopies() {
+        CrossingCache cache = crossingCache;
+        if (memoCache != cache) return; // the copies belong to a cache that is gone
+        int gen = cache.generation();
+        for (int i = 0; i < memoN; i++) {
+            for (int q = memoStart[i], end = memoStart[i + 1]; q < end; q++) {
+                if (!memoDirty[q]) continue;
+                memoDirty[q] = false;
+                if (memoGen[q] != gen) continue;
+                cache.put(cache.find(i, memoOther[q]), i, memoOther[q], memoValue[q], memoOdometer[q]);
+                writeBacks++;
+            }
+        }
     }
 
     private void refreshSurfaceDistances() {
@@ -847,6 +888,7 @@ public final class Simulation {
         s.slack = slack.clone();
         s.surfaceAge = surfaceAge;
         s.odometer = odometer.clone();
+        writeBackCopies();
         crossingCache.exportTo(s);
         s.springCount = springCount;
         s.springs = springs.clone();

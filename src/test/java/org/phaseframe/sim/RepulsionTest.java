@@ -1,5 +1,6 @@
 package org.phaseframe.sim;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -124,6 +125,60 @@ class RepulsionTest {
         }
         SimulationState a = sims[0].exportState();
         assertTrue(a.cacheHits > 100_000 && a.crossingTests > 10_000, "the cache must be exercised: " + a.cacheHits + " hits, " + a.crossingTests + " exact tests");
+    }
+
+    /**
+     * The dirty copies (stale entries recomputed and kept in the copies only, written back to the
+     * table when the pair leaves the copies) change nothing: without exporting between steps (an
+     * export writes every dirty copy back), a run with the copies and one probing the table for
+     * every pair stay equal bit for bit across steps, a cache clear, deleted particles and two
+     * steps without the boundary force reduction; at the end their exported tables (slots, keys,
+     * values, odometer sums, hits and misses) are identical.
+     */
+    @Test
+    void writtenBackCopiesChangeNothing() throws Exception {
+        VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
+        Simulation[] sims = new Simulation[2];
+        for (int r = 0; r < 2; r++) {
+            Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
+            Rng rng = new Rng(93);
+            Particles p = new Particles(1200);
+            Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(1200, p, b, rng);
+            sims[r] = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
+            sims[r].pairMemo = r == 0;
+            sims[r].run(800, Progress.NONE);
+            sims[r].setState(State.LIQUID);
+        }
+        LiquidParameters defaults = sims[0].liquid();
+        long writeBacksBeforeOff = 0;
+        for (int s = 0; s < 70; s++) {
+            if (s == 20) for (Simulation sim : sims) sim.particlesChanged();
+            if (s == 35) for (Simulation sim : sims) sim.deleteRandom(25);
+            if (s == 50) writeBacksBeforeOff = sims[0].writeBacks;
+            if (s == 50) for (Simulation sim : sims) sim.setLiquid(defaults.withBoundaryReduction(1));
+            if (s == 52) for (Simulation sim : sims) sim.setLiquid(defaults);
+            for (Simulation sim : sims) sim.step();
+            Particles p = sims[0].particles(), q = sims[1].particles();
+            assertEquals(q.size(), p.size());
+            for (int i = 0; i < p.size(); i++) {
+                assertEquals(q.x[i], p.x[i], 0.0, "x of particle " + i + " after step " + s);
+                assertEquals(q.y[i], p.y[i], 0.0, "y of particle " + i + " after step " + s);
+                assertEquals(q.z[i], p.z[i], 0.0, "z of particle " + i + " after step " + s);
+            }
+            assertEquals(sims[1].crossingTests(), sims[0].crossingTests(), "exact tests after step " + s);
+        }
+        assertTrue(writeBacksBeforeOff > 1000, "dirty copies must be written back as pairs leave the copies: " + writeBacksBeforeOff);
+        assertTrue(sims[0].writeBacks > writeBacksBeforeOff, "the step without the reduction writes the dirty copies back");
+        assertEquals(0, sims[1].writeBacks, "the reference keeps no copies");
+        SimulationState a = sims[0].exportState(), c = sims[1].exportState();
+        assertEquals(c.cacheHits, a.cacheHits);
+        assertEquals(c.cacheMisses, a.cacheMisses);
+        assertEquals(c.cacheCapacity, a.cacheCapacity);
+        assertTrue(a.cacheSlots.length > 10_000, "the table must be exercised: " + a.cacheSlots.length + " entries");
+        assertArrayEquals(c.cacheSlots, a.cacheSlots);
+        assertArrayEquals(c.cacheKeys, a.cacheKeys);
+        assertArrayEquals(c.cacheValues, a.cacheValues);
+        assertArrayEquals(c.cacheOdometers, a.cacheOdometers);
     }
 
     /** Edge neighbours from the tetrahedra. */
