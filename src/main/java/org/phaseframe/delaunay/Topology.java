@@ -31,6 +31,8 @@ public final class Topology {
     private int[] offsets = new int[1];
     private int[] adjacency = new int[0];
     private int[] adjacencyEdge = new int[0];
+    /** Per point, the CSR index of its first neighbour above it (its list is lower part, upper part). */
+    private int[] upperStart = new int[0];
     private boolean[] hidden = new boolean[0];
 
     // scratch
@@ -64,6 +66,7 @@ public final class Topology {
             offsets = new int[n + 1];
             visited = new int[n];
             lowCount = new int[n + 1];
+            upperStart = new int[n];
         }
         int slotsNeeded = 6 * tetCount;
         if (bucket.length < slotsNeeded) bucket = new int[slotsNeeded + (slotsNeeded >> 3)];
@@ -143,6 +146,7 @@ public final class Topology {
             adjacencyEdge[at] = k;
         }
         // upper parts: lowCount[v] now points just past v's lower part; edges of v are consecutive
+        System.arraycopy(lowCount, 0, upperStart, 0, n);
         for (int k = 0; k < e; k++) {
             int lo = edges[2 * k];
             int at = lowCount[lo]++;
@@ -277,30 +281,38 @@ public final class Topology {
             visited[p] = stamp;
             // ring holds every point reached so far (all of them are needed to expand the next
             // ring); only those above p become pairs
-            int reached = 0, ringStart = 0;
-            for (int step = 1; step <= k; step++) {
+            int reached = 0, ringStart = 0, step = 1;
+            if (!skipHidden) {
+                // ring 1 is p's whole list; its partners above p are the list's upper part, in order
+                int s = offsets[p], end = offsets[p + 1], up = upperStart[p];
+                for (int t = s; t < end; t++) visited[adjacency[t]] = stamp;
+                if (count + (end - up) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - up)));
+                System.arraycopy(adjacency, up, pairOther, count, end - up);
+                count += end - up;
+                System.arraycopy(adjacency, s, ring, 0, end - s);
+                reached = end - s;
+                step = reached == 0 ? k + 1 : 2;
+            }
+            for (; step <= k; step++) {
                 boolean last = step == k;
                 int from = step == 1 ? -1 : ringStart, to = step == 1 ? 0 : reached;
                 ringStart = reached;
                 for (int q = from; q < to; q++) {
                     int u = q < 0 ? p : ring[q];
                     int s = offsets[u], end = offsets[u + 1];
-                    if (last) {
-                        // the ascending list's entries above p: skip the lower part
-                        while (s < end && adjacency[s] <= p) s++;
-                        if (!skipHidden) {
-                            // branch-free: write every entry, keep it (advance) only when new
-                            if (count + (end - s) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - s)));
-                            final int[] out = pairOther, vis = visited, adj = adjacency;
-                            for (; s < end; s++) {
-                                int w = adj[s];
-                                int fresh = vis[w] != stamp ? 1 : 0;
-                                vis[w] = stamp;
-                                out[count] = w;
-                                count += fresh;
-                            }
-                            continue;
+                    if (last && !skipHidden) {
+                        // branch-free over the whole list: write every entry, keep it (advance) only
+                        // when it is above p and new; marking points below p here is harmless (last ring)
+                        if (count + (end - s) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - s)));
+                        final int[] out = pairOther, vis = visited, adj = adjacency;
+                        for (; s < end; s++) {
+                            int w = adj[s];
+                            int x = vis[w] ^ stamp;
+                            vis[w] = stamp;
+                            out[count] = w;
+                            count += ((x | -x) & (p - w)) >>> 31;
                         }
+                        continue;
                     }
                     for (; s < end; s++) {
                         if (skipHidden && hidden[adjacencyEdge[s]]) continue;
