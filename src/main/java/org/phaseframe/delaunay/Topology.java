@@ -107,22 +107,27 @@ public final class Topology {
         Arrays.fill(lowCount, 0, n + 1, 0);
         int e = 0;
         for (int v = 0; v < n; v++) {
-            int first = e;
-            for (int s = start[v], end = start[v + 1]; s < end; s++) {
+            int first = e, s = start[v], end = start[v + 1];
+            if (2 * (e + end - s) + 2 > edges.length) growEdges(e + end - s);
+            final int[] ed = edges, vis = visited, low = lowCount;
+            // branch-free: write every upper endpoint, keep it (advance) only when new
+            for (; s < end; s++) {
                 int w = bucket[s];
-                if (visited[w] == v) continue;
-                visited[w] = v;
-                if (2 * e + 2 > edges.length) growEdges(e);
-                // insertion into the sorted run edges[2*first+1], edges[2*first+3], ...
-                int k = e;
-                while (k > first && edges[2 * k - 1] > w) {
-                    edges[2 * k + 1] = edges[2 * k - 1];
+                int fresh = (vis[w] ^ v) == 0 ? 0 : 1;
+                vis[w] = v;
+                ed[2 * e] = v;
+                ed[2 * e + 1] = w;
+                low[w] += fresh;
+                e += fresh;
+            }
+            // insertion sort of the run edges[2*first+1], edges[2*first+3], ... (a few entries)
+            for (int i = first + 1; i < e; i++) {
+                int w = ed[2 * i + 1], k = i;
+                while (k > first && ed[2 * k - 1] > w) {
+                    ed[2 * k + 1] = ed[2 * k - 1];
                     k--;
                 }
-                edges[2 * k + 1] = w;
-                edges[2 * e] = v;
-                lowCount[w]++;
-                e++;
+                ed[2 * k + 1] = w;
             }
         }
         edgeCount = e;
