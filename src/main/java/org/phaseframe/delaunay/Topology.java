@@ -262,9 +262,10 @@ public final class Topology {
      * {@link #neighbourhood}s, each pair once): the partners j &gt; i of point i are
      * {@code pairOther()[pairStart()[i] .. pairStart()[i + 1])}, in the breadth-first order of
      * i's neighbourhood (ring by ring). The same pairs as keeping j &gt; i from
-     * {@code neighbourhood(i, k, skipHidden, ...)}, found at about half the cost: the last ring
-     * only scans the part of each adjacency list above i (the lists are ascending). O(pairs plus
-     * the neighbourhoods' edges); stamped visited array; allocates only when its arrays grow. The
+     * {@code neighbourhood(i, k, skipHidden, ...)}, found at about half the cost: without hidden
+     * edges, ring 1's pairs are the upper part of i's ascending list (copied) and the last ring is
+     * scanned branch-free, without gathering its points. O(pairs plus the neighbourhoods' edges);
+     * stamped visited array; allocates only when its arrays grow. The
      * list is valid until the next {@link #build}; hidden flags set later do not update it.
      *
      * @return the number of pairs
