@@ -31,6 +31,8 @@ public final class Topology {
     private int[] offsets = new int[1];
     private int[] adjacency = new int[0];
     private int[] adjacencyEdge = new int[0];
+    /** Per point, the CSR index of its first neighbour above it (its list is lower part, upper part). */
+    private int[] upperStart = new int[0];
     private boolean[] hidden = new boolean[0];
 
     // scratch
@@ -64,6 +66,7 @@ public final class Topology {
             offsets = new int[n + 1];
             visited = new int[n];
             lowCount = new int[n + 1];
+            upperStart = new int[n];
         }
         int slotsNeeded = 6 * tetCount;
         if (bucket.length < slotsNeeded) bucket = new int[slotsNeeded + (slotsNeeded >> 3)];
@@ -104,22 +107,27 @@ public final class Topology {
         Arrays.fill(lowCount, 0, n + 1, 0);
         int e = 0;
         for (int v = 0; v < n; v++) {
-            int first = e;
-            for (int s = start[v], end = start[v + 1]; s < end; s++) {
+            int first = e, s = start[v], end = start[v + 1];
+            if (2 * (e + end - s) + 2 > edges.length) growEdges(e + end - s);
+            final int[] ed = edges, vis = visited, low = lowCount;
+            // branch-free: write every upper endpoint, keep it (advance) only when new
+            for (; s < end; s++) {
                 int w = bucket[s];
-                if (visited[w] == v) continue;
-                visited[w] = v;
-                if (2 * e + 2 > edges.length) growEdges(e);
-                // insertion into the sorted run edges[2*first+1], edges[2*first+3], ...
-                int k = e;
-                while (k > first && edges[2 * k - 1] > w) {
-                    edges[2 * k + 1] = edges[2 * k - 1];
+                int fresh = (vis[w] ^ v) == 0 ? 0 : 1;
+                vis[w] = v;
+                ed[2 * e] = v;
+                ed[2 * e + 1] = w;
+                low[w] += fresh;
+                e += fresh;
+            }
+            // insertion sort of the run edges[2*first+1], edges[2*first+3], ... (a few entries)
+            for (int i = first + 1; i < e; i++) {
+                int w = ed[2 * i + 1], k = i;
+                while (k > first && ed[2 * k - 1] > w) {
+                    ed[2 * k + 1] = ed[2 * k - 1];
                     k--;
                 }
-                edges[2 * k + 1] = w;
-                edges[2 * e] = v;
-                lowCount[w]++;
-                e++;
+                ed[2 * k + 1] = w;
             }
         }
         edgeCount = e;
@@ -143,6 +151,7 @@ public final class Topology {
             adjacencyEdge[at] = k;
         }
         // upper parts: lowCount[v] now points just past v's lower part; edges of v are consecutive
+        System.arraycopy(lowCount, 0, upperStart, 0, n);
         for (int k = 0; k < e; k++) {
             int lo = edges[2 * k];
             int at = lowCount[lo]++;
@@ -253,9 +262,10 @@ public final class Topology {
      * {@link #neighbourhood}s, each pair once): the partners j &gt; i of point i are
      * {@code pairOther()[pairStart()[i] .. pairStart()[i + 1])}, in the breadth-first order of
      * i's neighbourhood (ring by ring). The same pairs as keeping j &gt; i from
-     * {@code neighbourhood(i, k, skipHidden, ...)}, found at about half the cost: the last ring
-     * only scans the part of each adjacency list above i (the lists are ascending). O(pairs plus
-     * the neighbourhoods' edges); stamped visited array; allocates only when its arrays grow. The
+     * {@code neighbourhood(i, k, skipHidden, ...)}, found at about half the cost: without hidden
+     * edges, ring 1's pairs are the upper part of i's ascending list (copied) and the last ring is
+     * scanned branch-free, without gathering its points. O(pairs plus the neighbourhoods' edges);
+     * stamped visited array; allocates only when its arrays grow. The
      * list is valid until the next {@link #build}; hidden flags set later do not update it.
      *
      * @return the number of pairs
@@ -277,30 +287,38 @@ public final class Topology {
             visited[p] = stamp;
             // ring holds every point reached so far (all of them are needed to expand the next
             // ring); only those above p become pairs
-            int reached = 0, ringStart = 0;
-            for (int step = 1; step <= k; step++) {
+            int reached = 0, ringStart = 0, step = 1;
+            if (!skipHidden) {
+                // ring 1 is p's whole list; its partners above p are the list's upper part, in order
+                int s = offsets[p], end = offsets[p + 1], up = upperStart[p];
+                for (int t = s; t < end; t++) visited[adjacency[t]] = stamp;
+                if (count + (end - up) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - up)));
+                System.arraycopy(adjacency, up, pairOther, count, end - up);
+                count += end - up;
+                System.arraycopy(adjacency, s, ring, 0, end - s);
+                reached = end - s;
+                step = reached == 0 ? k + 1 : 2;
+            }
+            for (; step <= k; step++) {
                 boolean last = step == k;
                 int from = step == 1 ? -1 : ringStart, to = step == 1 ? 0 : reached;
                 ringStart = reached;
                 for (int q = from; q < to; q++) {
                     int u = q < 0 ? p : ring[q];
                     int s = offsets[u], end = offsets[u + 1];
-                    if (last) {
-                        // the ascending list's entries above p: skip the lower part
-                        while (s < end && adjacency[s] <= p) s++;
-                        if (!skipHidden) {
-                            // branch-free: write every entry, keep it (advance) only when new
-                            if (count + (end - s) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - s)));
-                            final int[] out = pairOther, vis = visited, adj = adjacency;
-                            for (; s < end; s++) {
-                                int w = adj[s];
-                                int fresh = vis[w] != stamp ? 1 : 0;
-                                vis[w] = stamp;
-                                out[count] = w;
-                                count += fresh;
-                            }
-                            continue;
+                    if (last && !skipHidden) {
+                        // branch-free over the whole list: write every entry, keep it (advance) only
+                        // when it is above p and new; marking points below p here is harmless (last ring)
+                        if (count + (end - s) > pairOther.length) pairOther = Arrays.copyOf(pairOther, Math.max(1024, 2 * (count + end - s)));
+                        final int[] out = pairOther, vis = visited, adj = adjacency;
+                        for (; s < end; s++) {
+                            int w = adj[s];
+                            int x = vis[w] ^ stamp;
+                            vis[w] = stamp;
+                            out[count] = w;
+                            count += ((x | -x) & (p - w)) >>> 31;
                         }
+                        continue;
                     }
                     for (; s < end; s++) {
                         if (skipHidden && hidden[adjacencyEdge[s]]) continue;
