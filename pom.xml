@@ -50,12 +50,6 @@
       <artifactId>javafx-controls</artifactId>
       <version>${javafx.version}</version>
     </dependency>
-    <!-- Lowers the GUI's simulation thread's scheduling priority (ui.ThreadPriority; Linux setpriority). -->
-    <dependency>
-      <groupId>net.java.dev.jna</groupId>
-      <artifactId>jna</artifactId>
-      <version>5.19.1</version>
-    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>

@@ -153,9 +153,6 @@ final class SimDriver {
     private double forceFactorPower = 4;
     private long ftLiquidSteps = 100, ftSolidSteps = 3000;
 
-    /** Nice value of the simulation thread (0 = same priority as the view; property {@code phaseframe.simulationNice}). */
-    static final int SIMULATION_NICE = Math.max(0, Math.min(19, Integer.getInteger("phaseframe.simulationNice", 10)));
-
     SimDriver(long seed) {
         this.seed = seed;
         this.sessionSeed = seed;
@@ -568,9 +565,6 @@ final class SimDriver {
     // ------------------------------------------------------------------ the loop
 
     private void loop() {
-        // Drawing and the panel come first on a busy machine; the simulation takes what they leave (ThreadPriority).
-        String why = ThreadPriority.lowerCurrentThread(SIMULATION_NICE);
-        if (why != null) System.err.println("phaseframe: " + why);
         while (!stopped) {
             try {
                 checkpoint();
