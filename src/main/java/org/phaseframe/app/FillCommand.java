@@ -493,7 +493,15 @@ final class FillCommand implements Main.Command {
         Frame written_ = sized != null ? sized.design().frame() : frame;
         org.phaseframe.structure.AnalysisResult writtenResults = sized != null ? sized.design().analysis() : results;
         var written = FrameOutputs.write(written_, FrameAssembler.surfaceMembers(written_), writtenResults, cases, combos, formats, outDir);
-        if (writtenResults != null) StructureJson.writeResults(outDir.resolve("results.json"), written_, writtenResults);
+        if (writtenResults != null) {
+            // The json export already wrote these results as frame-results.json: one file, under the name analyse gives it.
+            Path twin = outDir.resolve("frame-results.json"), named = outDir.resolve("results.json");
+            if (formats.contains("json") && Files.isRegularFile(twin)) {
+                Files.move(twin, named, java.nio.file.StandardCopyOption.REPLACE_EXISTING, java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+            } else {
+                StructureJson.writeResults(named, written_, writtenResults);
+            }
+        }
         for (String note : written.notes()) err.println("fill: " + note);
         AtomicFiles.write(outDir.resolve("report.json"), Json.bytes(report));
         if (sessionFile != null) {

@@ -54,6 +54,10 @@ class FillCommandTest {
         int visible = 0;
         for (JsonNode m : written.get("members")) if (!m.get("hidden").asBoolean()) visible++;
         assertEquals(visible, rep.at("/frame/members").asInt());
+        // The results are written once, as results.json (the name analyse gives them), for the frame written.
+        assertFalse(Files.exists(out.resolve("frame-results.json")), "no second copy of the results");
+        JsonNode res = Json.mapper().readTree(out.resolve("results.json").toFile());
+        assertEquals("phaseframe-results", res.get("format").asText());
         assertEquals(written.get("members").size() - visible, rep.at("/frame/hiddenMembers").asInt());
         assertTrue(rep.at("/frame/removedMechanismNodes").asInt() >= 0);
         List<String> csv = Files.readAllLines(out.resolve("particles.csv"));
