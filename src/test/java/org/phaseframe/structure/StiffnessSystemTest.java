@@ -64,14 +64,8 @@ class StiffnessSystemTest {
     @Test
     void squareWithoutDiagonalHasTheShearModeAndAStableFrameNone() throws Exception {
         // A unit square in z = 0, every node held in z; node 0 pinned, node 1 on a roller along x.
-        Frame.Builder b = Frame.builder(Material.S355);
-        int n0 = b.node(0, 0, 0, 0, true, true, true), n1 = b.node(1, 1, 0, 0, false, true, true);
-        int n2 = b.node(2, 1, 1, 0, false, false, true), n3 = b.node(3, 0, 1, 0, false, false, true);
-        b.member(0, n0, n1, 1e-3);
-        b.member(1, n1, n2, 1e-3);
-        b.member(2, n2, n3, 1e-3);
-        b.member(3, n3, n0, 1e-3);
-        Frame square = b.build();
+        Frame square = WeakNodesTest.shearSquare(false);
+        int n2 = 2, n3 = 3;
         double[][] modes = assembled(square).mechanismModes();
         assertEquals(1, modes.length);
         // Shear: nodes 2 and 3 slide equally along x, nodes 0 and 1 stay (node 1 is stopped by member 0).
@@ -81,9 +75,7 @@ class StiffnessSystemTest {
         assertEquals(sx, u[3 * n3], MODE_TOL);
         for (int k : new int[] {0, 1, 2, 3, 4, 5, 3 * n2 + 1, 3 * n2 + 2, 3 * n3 + 1, 3 * n3 + 2}) assertEquals(0.0, u[k], MODE_TOL, "component " + k);
         // With a diagonal it is stable: no modes, and the factor that found none solves.
-        b.member(4, n0, n2, 1e-3);
-        Frame braced = b.build();
-        StiffnessSystem s = assembled(braced);
+        StiffnessSystem s = assembled(WeakNodesTest.shearSquare(true));
         assertEquals(0, s.mechanismModes().length);
         double[] f = new double[12], d = new double[12];
         f[3 * n2] = 1000;

@@ -90,6 +90,22 @@ class WeakNodesTest {
      * sees anything), yet the pair turns about the line 1–100 — a mechanism only the factorisation
      * finds. With {@code brace} a member 2–101 locks the hinge.
      */
+    /**
+     * A unit square in z = 0 (nodes 0..3 counter-clockwise from the origin, ids = indices), every
+     * node held in z, node 0 pinned, node 1 on a roller along x; without the diagonal 0–2 (member 4) it shears.
+     */
+    static Frame shearSquare(boolean diagonal) throws InvalidFrameException {
+        Frame.Builder b = Frame.builder(Material.S355);
+        int n0 = b.node(0, 0, 0, 0, true, true, true), n1 = b.node(1, 1, 0, 0, false, true, true);
+        int n2 = b.node(2, 1, 1, 0, false, false, true), n3 = b.node(3, 0, 1, 0, false, false, true);
+        b.member(0, n0, n1, 1e-3);
+        b.member(1, n1, n2, 1e-3);
+        b.member(2, n2, n3, 1e-3);
+        b.member(3, n3, n0, 1e-3);
+        if (diagonal) b.member(4, n0, n2, 1e-3);
+        return b.build();
+    }
+
     static Frame hingedPair(boolean brace) throws InvalidFrameException {
         Frame.Builder b = Frame.builder(Material.S355);
         int s0 = b.node(100, 0, 0, 0, true, true, true), s1 = b.node(101, 2, 0, 0, true, true, true);
@@ -174,15 +190,7 @@ class WeakNodesTest {
 
     @Test
     void squareGetsTheDiagonalTheTestAdmits() throws Exception {
-        // A unit square held in z, node 0 pinned, node 1 on a roller along x, and no diagonal: it shears.
-        Frame.Builder b = Frame.builder(Material.S355);
-        int n0 = b.node(0, 0, 0, 0, true, true, true), n1 = b.node(1, 1, 0, 0, false, true, true);
-        int n2 = b.node(2, 1, 1, 0, false, false, true), n3 = b.node(3, 0, 1, 0, false, false, true);
-        b.member(0, n0, n1, 1e-3);
-        b.member(1, n1, n2, 1e-3);
-        b.member(2, n2, n3, 1e-3);
-        b.member(3, n3, n0, 1e-3);
-        Frame square = b.build();
+        Frame square = shearSquare(false);
         assertThrows(UnstableFrameException.class, () -> assertStable(square));
         // The diagonal 0–2 would cross the boundary (say): 1–3 is taken.
         WeakNodes.BraceTest not02 = (x, y) -> Math.min(x, y) != 0 || Math.max(x, y) != 2;
