@@ -232,24 +232,17 @@ public final class FrameQuality {
      * Returns +∞ and a zero gradient for a flat tetrahedron. No allocation.
      */
     public static double circumradiusGradient(double[] xyz, int a, int b, int c, int d, double[] grad) {
+        double six = circumcentreOffset(xyz, a, b, c, d, grad);
+        if (six == 0) {
+            grad[0] = grad[1] = grad[2] = 0;
+            return Double.POSITIVE_INFINITY;
+        }
+        double ox = grad[0], oy = grad[1], oz = grad[2];
         double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
-        double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
-        double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
-        double wx = xyz[3 * d] - ax, wy = xyz[3 * d + 1] - ay, wz = xyz[3 * d + 2] - az;
-        double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
-        double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
-        double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
-        double six = ux * vwx + uy * vwy + uz * vwz;
-        grad[0] = grad[1] = grad[2] = 0;
-        if (six == 0) return Double.POSITIVE_INFINITY;
-        double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
-        double ox = (uu * vwx + vv * wux + ww * uvx) / (2 * six);
-        double oy = (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
-        double oz = (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
         double r = Math.sqrt(ox * ox + oy * oy + oz * oz);
-        double sx = ux - ox, sy = uy - oy, sz = uz - oz;
-        double tx = vx - ox, ty = vy - oy, tz = vz - oz;
-        double ex = wx - ox, ey = wy - oy, ez = wz - oz;
+        double sx = xyz[3 * b] - ax - ox, sy = xyz[3 * b + 1] - ay - oy, sz = xyz[3 * b + 2] - az - oz;
+        double tx = xyz[3 * c] - ax - ox, ty = xyz[3 * c + 1] - ay - oy, tz = xyz[3 * c + 2] - az - oz;
+        double ex = xyz[3 * d] - ax - ox, ey = xyz[3 * d + 1] - ay - oy, ez = xyz[3 * d + 2] - az - oz;
         double lambda = (sx * (ty * ez - tz * ey) + sy * (tz * ex - tx * ez) + sz * (tx * ey - ty * ex)) / six;
         grad[0] = -lambda * ox / r;
         grad[1] = -lambda * oy / r;
@@ -262,6 +255,19 @@ public final class FrameQuality {
      * its signed volume, (b−a)·((c−a)×(d−a)) (0 for a flat one, when {@code out} is left unset).
      */
     public static double circumcentre(double[] xyz, int a, int b, int c, int d, double[] out) {
+        double six = circumcentreOffset(xyz, a, b, c, d, out);
+        if (six == 0) return 0;
+        out[0] += xyz[3 * a];
+        out[1] += xyz[3 * a + 1];
+        out[2] += xyz[3 * a + 2];
+        return six;
+    }
+
+    /**
+     * The circumcentre of (a, b, c, d) relative to a, C − a, into {@code out} (left unset for a flat
+     * tetrahedron); returns 6 times the signed volume, (b−a)·((c−a)×(d−a)).
+     */
+    private static double circumcentreOffset(double[] xyz, int a, int b, int c, int d, double[] out) {
         double ax = xyz[3 * a], ay = xyz[3 * a + 1], az = xyz[3 * a + 2];
         double ux = xyz[3 * b] - ax, uy = xyz[3 * b + 1] - ay, uz = xyz[3 * b + 2] - az;
         double vx = xyz[3 * c] - ax, vy = xyz[3 * c + 1] - ay, vz = xyz[3 * c + 2] - az;
@@ -272,9 +278,9 @@ public final class FrameQuality {
         double six = ux * vwx + uy * vwy + uz * vwz;
         if (six == 0) return 0;
         double uu = ux * ux + uy * uy + uz * uz, vv = vx * vx + vy * vy + vz * vz, ww = wx * wx + wy * wy + wz * wz;
-        out[0] = ax + (uu * vwx + vv * wux + ww * uvx) / (2 * six);
-        out[1] = ay + (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
-        out[2] = az + (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
+        out[0] = (uu * vwx + vv * wux + ww * uvx) / (2 * six);
+        out[1] = (uu * vwy + vv * wuy + ww * uvy) / (2 * six);
+        out[2] = (uu * vwz + vv * wuz + ww * uvz) / (2 * six);
         return six;
     }
 
