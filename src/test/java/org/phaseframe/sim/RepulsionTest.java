@@ -89,18 +89,15 @@ class RepulsionTest {
     }
 
     /**
-     * The copies of the crossing cache's entries carried along the pair list give exactly the
-     * table's answers: two runs from one seed, one probing the table for every pair, stay equal
-     * bit for bit, with the same exact tests and cache hits, across steps, a cache clear and
-     * deleted particles.
+     * Two identical liquids in the bunny (1,200 particles, seed {@code seed}, 800 gas steps), the
+     * first reading the crossing cache's carried copies, the second probing the table for every pair.
      */
-    @Test
-    void carriedCacheEntriesChangeNothing() throws Exception {
+    private static Simulation[] twinLiquids(long seed) throws Exception {
         VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
         Simulation[] sims = new Simulation[2];
         for (int r = 0; r < 2; r++) {
             Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
-            Rng rng = new Rng(91);
+            Rng rng = new Rng(seed);
             Particles p = new Particles(1200);
             Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(1200, p, b, rng);
             sims[r] = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
@@ -108,6 +105,18 @@ class RepulsionTest {
             sims[r].run(800, Progress.NONE);
             sims[r].setState(State.LIQUID);
         }
+        return sims;
+    }
+
+    /**
+     * The copies of the crossing cache's entries carried along the pair list give exactly the
+     * table's answers: two runs from one seed, one probing the table for every pair, stay equal
+     * bit for bit, with the same exact tests and cache hits, across steps, a cache clear and
+     * deleted particles.
+     */
+    @Test
+    void carriedCacheEntriesChangeNothing() throws Exception {
+        Simulation[] sims = twinLiquids(91);
         for (int s = 0; s < 60; s++) {
             if (s == 25) for (Simulation sim : sims) sim.particlesChanged();
             if (s == 40) for (Simulation sim : sims) sim.deleteRandom(30);
@@ -137,18 +146,7 @@ class RepulsionTest {
      */
     @Test
     void writtenBackCopiesChangeNothing() throws Exception {
-        VolumeLoader.Loaded v = VolumeLoader.load(Path.of("resources/meshes/bunny.obj"), false);
-        Simulation[] sims = new Simulation[2];
-        for (int r = 0; r < 2; r++) {
-            Boundary b = Boundary.build(v.mesh().xyz(), v.mesh().triangles(), v.tolerances());
-            Rng rng = new Rng(93);
-            Particles p = new Particles(1200);
-            Emitter.defaultFor(b, v.mesh().bounds(), v.report().volume(), rng).emit(1200, p, b, rng);
-            sims[r] = new Simulation(b, p, GasParameters.defaults(v.report().volume()), rng, v.report().volume());
-            sims[r].pairMemo = r == 0;
-            sims[r].run(800, Progress.NONE);
-            sims[r].setState(State.LIQUID);
-        }
+        Simulation[] sims = twinLiquids(93);
         LiquidParameters defaults = sims[0].liquid();
         long writeBacksBeforeOff = 0;
         for (int s = 0; s < 70; s++) {
